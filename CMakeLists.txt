@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(cgfs_chapter02 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CGFS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CGFS_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+option(CGFS_TESTS "Build the tests" ON)
+
+# One IEEE operation per operation of the listings: no fused multiply-add.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(CGFS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(SDL2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(common)
+add_subdirectory(chapter02_basic)
+
+if(CGFS_TESTS)
+  find_package(doctest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

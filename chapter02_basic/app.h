@@ -1,0 +1,22 @@
+#pragma once
+// The whole program but the window: options, scene, render, image file.
+
+#include "canvas.h"
+#include "command_line.h"
+#include "scene.h"
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace cgfs {
+
+// Shows the rendered canvas until the reader quits; returns the exit status.
+using ShowWindowFn = std::function<int(const Scene&, const Options&, const Canvas&)>;
+
+// Exit status: 0 success, 1 a failure to write or display, 2 bad input.
+int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                 const ShowWindowFn& show_window);
+
+} // namespace cgfs

@@ -1,0 +1,93 @@
+#include "command_line.h"
+
+#include "image_file.h"
+
+namespace cgfs {
+
+namespace {
+
+// One side of --size: digits only, 1..kMaxCanvasSide.
+int ParseSide(const std::string& text, const std::string& whole) {
+    if (text.empty() || text.size() > 5 || text.find_first_not_of("0123456789") != std::string::npos)
+        throw UsageError("--size '" + whole + "': expected WxH, two whole numbers such as 600x600");
+    const int side = std::stoi(text);
+    if (side < 1 || side > kMaxCanvasSide)
+        throw UsageError("--size '" + whole + "': each side must be 1.." +
+                         std::to_string(kMaxCanvasSide));
+    return side;
+}
+
+void ParseSize(const std::string& text, Options& options) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos)
+        throw UsageError("--size '" + text + "': expected WxH, two whole numbers such as 600x600");
+    options.Cw = ParseSide(text.substr(0, x), text);
+    options.Ch = ParseSide(text.substr(x + 1), text);
+}
+
+void ParseOutput(const std::string& path, Options& options) {
+    if (!ImageFormatOf(path))
+        throw UsageError("-o '" + path + "': the file must end in .png or .ppm");
+    options.output = path;
+}
+
+} // namespace
+
+Options ParseCommandLine(const std::vector<std::string>& args) {
+    Options options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        // "--name=value" or "--name value": the value is the next argument
+        // even when it starts with '-'.
+        auto value = [&](const std::string& name) -> std::optional<std::string> {
+            if (arg == name) {
+                if (i + 1 >= args.size())
+                    throw UsageError("option '" + name + "' needs a value");
+                return args[++i];
+            }
+            if (arg.rfind(name + "=", 0) == 0)
+                return arg.substr(name.size() + 1);
+            return std::nullopt;
+        };
+        if (arg == "-h" || arg == "--help") {
+            options.help = true;
+        } else if (auto v = value("-o")) {
+            ParseOutput(*v, options);
+        } else if (auto v = value("--output")) {
+            ParseOutput(*v, options);
+        } else if (auto v = value("--size")) {
+            ParseSize(*v, options);
+        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
+            throw UsageError("unknown option '" + arg + "'");
+        } else if (options.scene_path) {
+            throw UsageError("more than one scene file: '" + *options.scene_path + "' and '" +
+                             arg + "'");
+        } else {
+            options.scene_path = arg;
+        }
+    }
+    return options;
+}
+
+std::string Usage() {
+    return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm] [--size WxH]
+
+Renders a scene the way Chapter 2 of Computer Graphics from Scratch does
+(the built-in Figure 2-10 scene when no SCENE file is given), in a window
+or, with -o, into an image file.
+
+Options:
+  -o, --output FILE   write a .png or .ppm image and exit; no window
+  --size WxH          canvas size in pixels, each side 1..16384 (default 600x600)
+  -h, --help          print this help
+
+Window keys:
+  S                   save the image as a PNG in the working folder
+  Esc, Q              quit
+
+Exit status: 0 on success, 1 when the image cannot be written or no display
+is available, 2 for a bad command line or scene file.
+)";
+}
+
+} // namespace cgfs

@@ -1,0 +1,28 @@
+#pragma once
+// The options of chapter02_basic; see Usage() or --help.
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cgfs {
+
+struct Options {
+    std::optional<std::string> scene_path; // the built-in Figure 2-10 scene when absent
+    std::optional<std::string> output;     // a .png or .ppm file; the window when absent
+    int Cw = 600, Ch = 600;
+    bool help = false;
+};
+
+// A bad command line; what() is the message without the program's name.
+struct UsageError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+constexpr int kMaxCanvasSide = 16384;
+
+Options ParseCommandLine(const std::vector<std::string>& args);
+std::string Usage();
+
+} // namespace cgfs

@@ -1,0 +1,23 @@
+#pragma once
+
+#include "scene.h"
+#include "vec3.h"
+
+namespace cgfs {
+
+// E9, E11: CO = O - C and the coefficients of a t^2 + b t + c = 0, computed
+// as Listing 2-5 computes them, for the probe, the tests and the variants.
+template <typename T>
+struct RaySphereQuadratic {
+    Vec3<T> CO;
+    T a, b, c;
+};
+
+template <typename T>
+RaySphereQuadratic<T> RayMeetsSphere(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
+    const T r = T(sphere.radius);
+    const Vec3<T> CO = O - Vec3<T>(sphere.center);
+    return {CO, dot(D, D), 2 * dot(CO, D), dot(CO, CO) - r * r};
+}
+
+} // namespace cgfs

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "canvas.h"
+#include "canvas_to_viewport.h"
+#include "trace_ray.h"
+
+#include <limits>
+
+namespace cgfs {
+
+// Listing 2-2: one ray from the camera through every canvas pixel. The loops
+// run over [-floor(C/2), ceil(C/2)), so odd sizes paint every pixel once.
+template <typename T = double, auto IntersectRaySphere = cgfs::IntersectRaySphere<T>>
+void Render(const Scene& scene, Canvas& canvas) {
+    const int Cw = canvas.Cw(), Ch = canvas.Ch();
+    const T inf = std::numeric_limits<T>::infinity();
+
+    Vec3<T> O(0, 0, 0);
+    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++) {
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++) {
+            Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
+            Color color = TraceRay<T, IntersectRaySphere>(O, D, T(1), inf, scene);
+            canvas.PutPixel(x, y, color);
+        }
+    }
+}
+
+} // namespace cgfs

@@ -1,0 +1,34 @@
+#pragma once
+
+#include "intersect_ray_sphere.h"
+#include "scene.h"
+#include "vec3.h"
+
+#include <limits>
+
+namespace cgfs {
+
+// Listing 2-4 (Table 2-1): the color of the nearest sphere hit with t in
+// [t_min, t_max], or the background. IntersectRaySphere picks the variant.
+template <typename T = double, auto IntersectRaySphere = cgfs::IntersectRaySphere<T>>
+Color TraceRay(Vec3<T> O, Vec3<T> D, T t_min, T t_max, const Scene& scene) {
+    T closest_t = std::numeric_limits<T>::infinity();
+    const Sphere* closest_sphere = nullptr;
+    for (const Sphere& sphere : scene.spheres) {
+        auto [t1, t2] = IntersectRaySphere(O, D, sphere);
+        if (t_min <= t1 && t1 <= t_max && t1 < closest_t) {
+            closest_t = t1;
+            closest_sphere = &sphere;
+        }
+        if (t_min <= t2 && t2 <= t_max && t2 < closest_t) {
+            closest_t = t2;
+            closest_sphere = &sphere;
+        }
+    }
+    if (closest_sphere == nullptr) {
+        return scene.background_color;
+    }
+    return closest_sphere->color;
+}
+
+} // namespace cgfs

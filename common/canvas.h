@@ -1,0 +1,41 @@
+#pragma once
+// The canvas of Chapter 1: Cw x Ch pixels, addressed by PutPixel in centered
+// coordinates (x right, y up), stored row by row from the top-left corner.
+
+#include "color.h"
+
+#include <vector>
+
+namespace cgfs {
+
+class Canvas {
+  public:
+    Canvas(int Cw, int Ch);
+
+    int Cw() const { return Cw_; }
+    int Ch() const { return Ch_; }
+
+    // Canvas coordinates span x in [-floor(Cw/2), ceil(Cw/2)) and likewise y
+    // (docs/chapter02.md, "Canvas to screen"); these are the loop bounds.
+    int XBegin() const { return -(Cw_ / 2); }
+    int XEnd() const { return Cw_ - Cw_ / 2; }
+    int YBegin() const { return -(Ch_ / 2); }
+    int YEnd() const { return Ch_ - Ch_ / 2; }
+
+    // Does nothing outside the canvas, as in Chapter 1.
+    void PutPixel(int x, int y, Color color);
+
+    // Screen coordinates: origin top-left, y down.
+    Color At(int Sx, int Sy) const { return pixels_[static_cast<std::size_t>(Sy) * Cw_ + Sx]; }
+    const std::vector<Color>& Pixels() const { return pixels_; }
+
+  private:
+    int Cw_, Ch_;
+    std::vector<Color> pixels_;
+};
+
+// The canvas-to-screen mapping of the book's demo, extended to odd sizes.
+int ScreenX(int Cw, int x);
+int ScreenY(int Ch, int y);
+
+} // namespace cgfs

@@ -1,0 +1,19 @@
+include(doctest)
+
+add_executable(chapter02_tests
+  main.cpp
+  test_equations.cpp
+  test_put_pixel.cpp
+  test_trace_ray.cpp
+  test_golden.cpp
+  test_image_file.cpp
+)
+target_link_libraries(chapter02_tests PRIVATE chapter02 doctest::doctest PkgConfig::stb)
+target_compile_definitions(chapter02_tests PRIVATE
+  CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(chapter02_tests)
+
+# The real binary in a real X server: the window must show the canvas.
+add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:chapter02_basic>)
+set_tests_properties(window PROPERTIES TIMEOUT 120)
+

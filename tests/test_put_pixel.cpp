@@ -1,0 +1,92 @@
+// PutPixel and the canvas-to-screen mapping (docs/chapter02.md, "Canvas to screen").
+
+#include "canvas.h"
+#include "canvas_to_viewport.h"
+#include "render.h"
+
+#include <doctest/doctest.h>
+
+#include <climits>
+#include <vector>
+
+using namespace cgfs;
+
+namespace {
+
+const Color kRed{255, 0, 0}, kBlack{};
+
+// The one screen pixel a PutPixel(x, y) painted, or (-1, -1) when none was.
+std::pair<int, int> PaintedPixel(int Cw, int Ch, int x, int y) {
+    Canvas canvas(Cw, Ch);
+    canvas.PutPixel(x, y, kRed);
+    std::pair<int, int> found{-1, -1};
+    int count = 0;
+    for (int Sy = 0; Sy < Ch; ++Sy)
+        for (int Sx = 0; Sx < Cw; ++Sx)
+            if (canvas.At(Sx, Sy) == kRed) {
+                found = {Sx, Sy};
+                ++count;
+            }
+    CHECK(count <= 1);
+    return found;
+}
+
+} // namespace
+
+TEST_CASE("PutPixel") {
+    SUBCASE("the demo's mapping on 600 x 600: S_x = Cw/2 + C_x, S_y = Ch/2 - C_y - 1") {
+        CHECK(PaintedPixel(600, 600, -300, 299) == std::pair{0, 0});
+        CHECK(PaintedPixel(600, 600, 299, -300) == std::pair{599, 599});
+        CHECK(PaintedPixel(600, 600, 0, 0) == std::pair{300, 299});
+        CHECK(PaintedPixel(600, 600, -1, -1) == std::pair{299, 300});
+        CHECK(PaintedPixel(600, 600, 17, 42) == std::pair{317, 257});
+    }
+    SUBCASE("the text's S_y = Ch/2 - C_y would miss row 0; the demo's form paints it") {
+        CHECK(PaintedPixel(4, 4, -2, 1).second == 0);
+        CHECK(PaintedPixel(4, 4, -2, -2).second == 3);
+    }
+    SUBCASE("odd sizes: the center pixel is C = (0, 0)") {
+        CHECK(PaintedPixel(5, 3, 0, 0) == std::pair{2, 1});
+        CHECK(PaintedPixel(5, 3, -2, 1) == std::pair{0, 0});
+        CHECK(PaintedPixel(5, 3, 2, -1) == std::pair{4, 2});
+        CHECK(PaintedPixel(1, 1, 0, 0) == std::pair{0, 0});
+        // ...and its ray goes through the viewport's center.
+        CHECK(CanvasToViewport(0, 0, 5, 3, Scene{}) == Vec3<double>(0, 0, 1));
+    }
+    SUBCASE("out of range does nothing") {
+        for (auto [x, y] : std::vector<std::pair<int, int>>{
+                 {300, 0}, {-301, 0}, {0, 300}, {0, -301}, {INT_MAX, 0}, {0, INT_MIN},
+                 {INT_MIN, INT_MAX}})
+            CHECK(PaintedPixel(600, 600, x, y) == std::pair{-1, -1});
+        CHECK(PaintedPixel(5, 3, 3, 0) == std::pair{-1, -1});
+        CHECK(PaintedPixel(5, 3, -3, 0) == std::pair{-1, -1});
+        CHECK(PaintedPixel(5, 3, 0, 2) == std::pair{-1, -1});
+        CHECK(PaintedPixel(5, 3, 0, -2) == std::pair{-1, -1});
+        CHECK(PaintedPixel(1, 1, 1, 0) == std::pair{-1, -1});
+        CHECK(PaintedPixel(1, 1, 0, -1) == std::pair{-1, -1});
+    }
+    SUBCASE("the main loop's range paints every pixel exactly once, odd or even") {
+        for (int Cw = 1; Cw <= 7; ++Cw)
+            for (int Ch = 1; Ch <= 7; ++Ch) {
+                std::vector<int> hits(static_cast<std::size_t>(Cw * Ch), 0);
+                int calls = 0;
+                for (int x = -Cw / 2; x < (Cw + 1) / 2; x++)
+                    for (int y = -Ch / 2; y < (Ch + 1) / 2; y++, calls++) {
+                        const auto [Sx, Sy] = PaintedPixel(Cw, Ch, x, y);
+                        REQUIRE(Sx >= 0);
+                        hits[static_cast<std::size_t>(Sy * Cw + Sx)]++;
+                    }
+                CHECK(calls == Cw * Ch);
+                for (int h : hits)
+                    CHECK(h == 1);
+            }
+    }
+    SUBCASE("Render paints all of an odd canvas") {
+        Scene empty;
+        empty.background_color = {1, 2, 3};
+        Canvas canvas(3, 5);
+        Render(empty, canvas);
+        for (Color c : canvas.Pixels())
+            CHECK(c == Color{1, 2, 3});
+    }
+}

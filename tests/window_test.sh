@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Runs the real chapter02_basic in an X server (Xvfb) and checks that its
+# window shows exactly the canvas that -o writes, that S saves it, that Q and
+# Esc quit, and that with no display it exits 1 suggesting -o.
+set -euo pipefail
+bin=$(realpath "$1")
+for tool in xvfb-run xdotool import compare; do
+    command -v "$tool" >/dev/null || { echo "window test needs $tool (.ci/install-deps)"; exit 1; }
+done
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+"$bin" -o expected.png
+
+# No display at all, and SDL's dummy driver: exit 1, one line that suggests -o.
+for env in "env -u DISPLAY -u WAYLAND_DISPLAY" "env SDL_VIDEODRIVER=dummy"; do
+    status=0
+    $env "$bin" 2>err.txt || status=$?
+    [ "$status" = 1 ] || { echo "FAIL: '$env chapter02_basic' exited $status, not 1"; exit 1; }
+    grep -q -- "-o FILE.png" err.txt || { echo "FAIL: no -o hint: $(cat err.txt)"; exit 1; }
+    [ "$(wc -l <err.txt)" = 1 ] || { echo "FAIL: not one line: $(cat err.txt)"; exit 1; }
+done
+
+cat >inside.sh <<'INSIDE'
+set -euo pipefail
+bin=$1
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Waits for the window, then until a screenshot of it equals expected.png.
+wait_for_image() {
+    local wid=$1 expected=$2
+    for _ in $(seq 50); do
+        import -window "$wid" shot.png 2>/dev/null || true
+        if [ -f shot.png ] && [ "$(compare -metric AE "$expected" shot.png null: 2>&1 || true)" = 0 ]; then
+            return 0
+        fi
+        sleep 0.2
+    done
+    fail "the window does not show $expected: $(compare -metric AE "$expected" shot.png null: 2>&1)"
+}
+
+wait_exit() {
+    local pid=$1
+    for _ in $(seq 50); do
+        kill -0 "$pid" 2>/dev/null || { wait "$pid"; return $?; }
+        sleep 0.1
+    done
+    kill "$pid"; fail "the program did not quit"
+}
+
+"$bin" >out.txt 2>err.txt &
+pid=$!
+wid=$(timeout 20 xdotool search --sync --name "Chapter 2: Basic Raytracing" | head -1)
+[ -n "$wid" ] || fail "no window titled 'Chapter 2: Basic Raytracing'"
+[ "$(xdotool getwindowname "$wid")" = "Computer Graphics from Scratch - Chapter 2: Basic Raytracing" ] \
+    || fail "title is '$(xdotool getwindowname "$wid")'"
+eval "$(xdotool getwindowgeometry --shell "$wid")"
+[ "$WIDTH" = 600 ] && [ "$HEIGHT" = 600 ] || fail "window is ${WIDTH}x${HEIGHT}"
+wait_for_image "$wid" expected.png
+echo "window shows the 600x600 render"
+
+xdotool windowfocus --sync "$wid"
+xdotool key s
+for _ in $(seq 50); do grep -q "saved chapter02_basic-1.png" out.txt && break; sleep 0.1; done
+grep -q "saved chapter02_basic-1.png" out.txt || fail "S did not save: $(cat out.txt err.txt)"
+[ "$(compare -metric AE expected.png chapter02_basic-1.png null: 2>&1)" = 0 ] || fail "saved image differs"
+echo "S saved chapter02_basic-1.png, equal to the render"
+
+xdotool key q
+wait_exit "$pid" || fail "Q: exit status $?"
+echo "Q quits with status 0"
+
+"$bin" --size 101x57 -o small.png
+"$bin" --size 101x57 >out.txt 2>err.txt &
+pid=$!
+wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
+wait_for_image "$wid" small.png
+echo "window shows the 101x57 render"
+xdotool windowfocus --sync "$wid"
+xdotool key Escape
+wait_exit "$pid" || fail "Esc: exit status $?"
+echo "Esc quits with status 0"
+INSIDE
+
+xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$bin"
+echo "window test passed"
