@@ -1,7 +1,9 @@
 #include "app.h"
 
 #include "image_file.h"
-#include "render.h"
+#include "probe.h"
+#include "scene_file.h"
+#include "variant.h"
 
 #include <ostream>
 
@@ -22,9 +24,27 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
         return 0;
     }
 
-    const Scene scene = Figure2_10Scene();
+    Scene scene;
+    try {
+        scene = options.scene_path ? LoadSceneFile(*options.scene_path) : Figure2_10Scene();
+    } catch (const SceneError& e) {
+        err << e.what() << "\n";
+        return 2;
+    }
+    if (const auto range_error = CheckRange(options.variant, scene)) {
+        err << (options.scene_path ? *options.scene_path : "chapter02_basic") << ": error: "
+            << *range_error << "\n";
+        return 2;
+    }
+
+    if (options.probe) {
+        PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
+                   options.probe->second, options.variant);
+        return 0;
+    }
+
     Canvas canvas(options.Cw, options.Ch);
-    Render(scene, canvas);
+    RenderVariant(options.variant, scene, canvas);
 
     if (!options.output)
         return show_window(scene, options, canvas);

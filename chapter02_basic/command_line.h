@@ -1,9 +1,12 @@
 #pragma once
 // The options of chapter02_basic; see Usage() or --help.
 
+#include "variant.h"
+
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cgfs {
@@ -12,6 +15,8 @@ struct Options {
     std::optional<std::string> scene_path; // the built-in Figure 2-10 scene when absent
     std::optional<std::string> output;     // a .png or .ppm file; the window when absent
     int Cw = 600, Ch = 600;
+    Variant variant;                          // --precision, --quadratic
+    std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     bool help = false;
 };
 

@@ -1,17 +1,13 @@
 include(doctest)
 
-add_executable(chapter02_tests
-  main.cpp
-  test_equations.cpp
-  test_put_pixel.cpp
-  test_trace_ray.cpp
-  test_golden.cpp
-  test_image_file.cpp
-)
+# Every test_*.cpp here; a TEST_SUITE("slow") case gets the label "slow",
+# which the sanitizer pass leaves out.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(chapter02_tests main.cpp ${test_sources})
 target_link_libraries(chapter02_tests PRIVATE chapter02 doctest::doctest PkgConfig::stb)
 target_compile_definitions(chapter02_tests PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(chapter02_tests)
+doctest_discover_tests(chapter02_tests ADD_LABELS 1)
 
 # The real binary in a real X server: the window must show the canvas.
 add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:chapter02_basic>)

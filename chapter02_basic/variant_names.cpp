@@ -1,0 +1,52 @@
+#include "variant.h"
+
+namespace cgfs {
+
+std::string Name(Precision precision) {
+    switch (precision) {
+    case Precision::float_:
+        return "float";
+    case Precision::double_:
+        return "double";
+    case Precision::long_double:
+        return "long-double";
+    case Precision::exact:
+        return "exact";
+    }
+    return "?";
+}
+
+std::string Name(Quadratic quadratic) { return quadratic == Quadratic::book ? "book" : "stable"; }
+
+std::string Name(const Variant& variant) {
+    if (variant.precision == Precision::exact)
+        return "exact";
+    return Name(variant.precision) + "/" + Name(variant.quadratic);
+}
+
+std::optional<Precision> ParsePrecision(const std::string& text) {
+    for (Precision p : {Precision::float_, Precision::double_, Precision::long_double,
+                        Precision::exact})
+        if (text == Name(p))
+            return p;
+    return std::nullopt;
+}
+
+std::optional<Quadratic> ParseQuadratic(const std::string& text) {
+    for (Quadratic q : {Quadratic::book, Quadratic::stable})
+        if (text == Name(q))
+            return q;
+    return std::nullopt;
+}
+
+const std::vector<Variant>& AllVariants() {
+    static const std::vector<Variant> all = {
+        {Precision::double_, Quadratic::book},      {Precision::double_, Quadratic::stable},
+        {Precision::float_, Quadratic::book},       {Precision::float_, Quadratic::stable},
+        {Precision::long_double, Quadratic::book}, {Precision::long_double, Quadratic::stable},
+        {Precision::exact, Quadratic::book},
+    };
+    return all;
+}
+
+} // namespace cgfs
