@@ -5,6 +5,7 @@
 #include "scene_file.h"
 #include "variant.h"
 
+#include <chrono>
 #include <ostream>
 
 namespace cgfs {
@@ -44,10 +45,13 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
     }
 
     Canvas canvas(options.Cw, options.Ch);
+    const auto start = std::chrono::steady_clock::now();
     RenderVariant(options.variant, scene, canvas);
+    const std::chrono::duration<double, std::milli> render_ms =
+        std::chrono::steady_clock::now() - start;
 
     if (!options.output)
-        return show_window(scene, options, canvas);
+        return show_window(scene, options, canvas, render_ms.count());
     try {
         WriteImage(*options.output, canvas);
     } catch (const ImageFileError& e) {

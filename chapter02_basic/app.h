@@ -12,8 +12,10 @@
 
 namespace cgfs {
 
-// Shows the rendered canvas until the reader quits; returns the exit status.
-using ShowWindowFn = std::function<int(const Scene&, const Options&, const Canvas&)>;
+// Shows the rendered canvas (which took render_ms to render) until the reader
+// quits; returns the exit status.
+using ShowWindowFn =
+    std::function<int(const Scene&, const Options&, const Canvas&, double render_ms)>;
 
 // Exit status: 0 success, 1 a failure to write or display, 2 bad input.
 int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,

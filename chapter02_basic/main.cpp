@@ -2,16 +2,17 @@
 
 #include "app.h"
 #include "image_file.h"
+#include "live.h"
+#include "variant.h"
 #include "window.h"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 
 using namespace cgfs;
 
 namespace {
-
-const char* const kTitle = "Computer Graphics from Scratch - Chapter 2: Basic Raytracing";
 
 // The first chapter02_basic-N.png that does not exist yet, in the working folder.
 std::string NextScreenshotName() {
@@ -22,22 +23,45 @@ std::string NextScreenshotName() {
     }
 }
 
-int ShowWindow(const Scene&, const Options&, const Canvas& canvas) {
+double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas) {
+    const auto start = std::chrono::steady_clock::now();
+    RenderVariant(variant, scene, canvas);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendered,
+               double render_ms) {
     try {
-        Window window(kTitle, canvas.Cw(), canvas.Ch());
+        Canvas canvas = rendered;
+        Variant variant = options.variant;
+        std::string under_mouse;
+        Window window(WindowTitle(variant, render_ms, under_mouse), canvas.Cw(), canvas.Ch());
         window.Show(canvas);
         for (;;) {
             const WindowEvent event = window.WaitEvent();
-            if (event.kind == WindowEvent::quit ||
-                (event.kind == WindowEvent::key_press && event.key == 'q'))
+            const bool key = event.kind == WindowEvent::key_press;
+            if (event.kind == WindowEvent::quit || (key && event.key == 'q'))
                 return 0;
-            if (event.kind == WindowEvent::key_press && event.key == 's') {
+            if (key && event.key == 's') {
                 const std::string name = NextScreenshotName();
                 WriteImage(name, canvas);
                 std::cout << "saved " << name << std::endl;
             }
+            if (key && (event.key == 'p' || event.key == 'f')) {
+                const Variant next =
+                    event.key == 'p' ? NextPrecision(variant, scene) : NextQuadratic(variant);
+                if (!(next == variant)) {
+                    variant = next;
+                    render_ms = TimedRender(variant, scene, canvas);
+                    window.Show(canvas);
+                    std::cout << "rendered " << Name(variant) << " in " << render_ms << " ms"
+                              << std::endl;
+                }
+            }
             if (event.kind == WindowEvent::redraw)
                 window.Show(canvas);
+            window.SetTitle(WindowTitle(variant, render_ms, under_mouse));
         }
     } catch (const std::runtime_error& e) {
         std::cerr << "chapter02_basic: error: " << e.what() << "\n";

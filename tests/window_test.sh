@@ -53,8 +53,11 @@ wait_exit() {
 pid=$!
 wid=$(timeout 20 xdotool search --sync --name "Chapter 2: Basic Raytracing" | head -1)
 [ -n "$wid" ] || fail "no window titled 'Chapter 2: Basic Raytracing'"
-[ "$(xdotool getwindowname "$wid")" = "Computer Graphics from Scratch - Chapter 2: Basic Raytracing" ] \
-    || fail "title is '$(xdotool getwindowname "$wid")'"
+title=$(xdotool getwindowname "$wid")
+case "$title" in
+"Computer Graphics from Scratch - Chapter 2: Basic Raytracing | double/book "*" ms") ;;
+*) fail "title is '$title'" ;;
+esac
 eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$WIDTH" = 600 ] && [ "$HEIGHT" = 600 ] || fail "window is ${WIDTH}x${HEIGHT}"
 wait_for_image "$wid" expected.png
