@@ -1,12 +1,510 @@
+// A hand-written recursive-descent parser for the notation of Figure 2-10
+// (docs/scenes.md). The grammar nests only sphere blocks one level deep, so
+// the call depth is fixed whatever the input.
+
 #include "scene_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fcntl.h>
+#include <optional>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
 
 namespace cgfs {
 
-// PROVISIONAL: replaced by the parser.
-Scene ParseScene(std::string_view, const std::string& filename) {
-    throw SceneError(filename + ": error: scene files are not supported yet");
+namespace {
+
+struct Position {
+    int line, col;
+};
+
+std::string At(Position p) {
+    return std::to_string(p.line) + ":" + std::to_string(p.col);
 }
 
-Scene LoadSceneFile(const std::string& path) { return ParseScene({}, path); }
+bool IsDigit(char c) {
+    return c >= '0' && c <= '9';
+}
+bool IsLetter(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool IsWordChar(char c) {
+    return IsLetter(c) || IsDigit(c);
+}
+// The characters of anything number-like or word-like, for quoting it whole.
+bool IsRunChar(char c) {
+    return IsWordChar(c) || c == '.' || c == '+' || c == '-';
+}
+
+// Quotes text for a message, cut short so a huge token cannot flood stderr.
+std::string Quote(std::string_view text) {
+    constexpr std::size_t kMax = 40;
+    std::string out = "'";
+    out += text.substr(0, kMax);
+    if (text.size() > kMax)
+        out += "...";
+    return out + "'";
+}
+
+// Levenshtein distance, to name the nearest valid key for a misspelt one.
+std::size_t Distance(std::string_view a, std::string_view b) {
+    auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; };
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            const std::size_t substitute = diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
+            row[j] = std::min({above + 1, row[j - 1] + 1, substitute});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+template <std::size_t N>
+std::string DidYouMean(std::string_view word, const std::array<std::string_view, N>& valid) {
+    if (word.size() > 40)
+        return "";
+    std::string_view best;
+    std::size_t best_distance = std::string_view::npos;
+    for (std::string_view v : valid)
+        if (const std::size_t d = Distance(word, v); d < best_distance) {
+            best = v;
+            best_distance = d;
+        }
+    if (best_distance > std::max<std::size_t>(1, best.size() / 2))
+        return "";
+    return "; did you mean '" + std::string(best) + "'?";
+}
+
+constexpr std::array<std::string_view, 4> kKeys = {"viewport_size", "projection_plane_d",
+                                                   "background_color", "sphere"};
+constexpr std::array<std::string_view, 3> kFields = {"center", "radius", "color"};
+
+template <std::size_t N>
+int IndexOf(std::string_view word, const std::array<std::string_view, N>& names) {
+    for (std::size_t i = 0; i < N; ++i)
+        if (names[i] == word)
+            return static_cast<int>(i);
+    return -1;
+}
+
+// The length of the UTF-8 sequence at s[i], or 0 when it is not valid UTF-8
+// (overlong forms, surrogates and code points above U+10FFFF included).
+std::size_t Utf8Length(std::string_view s, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const unsigned char b0 = byte(i);
+    if (b0 < 0x80)
+        return 1;
+    std::size_t n;
+    unsigned char lo = 0x80, hi = 0xBF; // the allowed range of the second byte
+    if (b0 >= 0xC2 && b0 <= 0xDF)
+        n = 2;
+    else if (b0 >= 0xE0 && b0 <= 0xEF) {
+        n = 3;
+        lo = b0 == 0xE0 ? 0xA0 : 0x80;
+        hi = b0 == 0xED ? 0x9F : 0xBF;
+    } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+        n = 4;
+        lo = b0 == 0xF0 ? 0x90 : 0x80;
+        hi = b0 == 0xF4 ? 0x8F : 0xBF;
+    } else
+        return 0;
+    if (i + n > s.size() || byte(i + 1) < lo || byte(i + 1) > hi)
+        return 0;
+    for (std::size_t k = 2; k < n; ++k)
+        if (byte(i + k) < 0x80 || byte(i + k) > 0xBF)
+            return 0;
+    return n;
+}
+
+struct Number {
+    double value;
+    Position position;
+    std::string_view text;
+};
+
+class Parser {
+  public:
+    Parser(std::string_view text, const std::string& filename) : t_(text), filename_(filename) {}
+
+    Scene Parse();
+
+  private:
+    std::string_view t_;
+    const std::string& filename_;
+    std::size_t i_ = 0, line_start_ = 0;
+    int line_ = 1;
+
+    Position Here() const { return {line_, static_cast<int>(i_ - line_start_) + 1}; }
+    bool AtEnd() const { return i_ >= t_.size(); }
+    char Peek() const { return AtEnd() ? '\0' : t_[i_]; }
+
+    [[noreturn]] void Fail(Position p, const std::string& what) const {
+        throw SceneError(filename_ + ":" + At(p) + ": error: " + what);
+    }
+
+    // Whitespace (LF, CRLF, spaces, tabs) and # comments up to the end of the line.
+    void SkipSpace() {
+        while (!AtEnd()) {
+            const char c = t_[i_];
+            if (c == '\n') {
+                ++line_;
+                line_start_ = ++i_;
+            } else if (c == ' ' || c == '\t' || c == '\r') {
+                ++i_;
+            } else if (c == '#') {
+                while (!AtEnd() && t_[i_] != '\n')
+                    ++i_;
+            } else {
+                return;
+            }
+        }
+    }
+
+    std::string_view RunAt(std::size_t i) const {
+        std::size_t j = i;
+        while (j < t_.size() && IsRunChar(t_[j]))
+            ++j;
+        return t_.substr(i, j - i);
+    }
+
+    // The text at the cursor, quoted, for "found ..." in messages.
+    std::string Found() const {
+        if (AtEnd())
+            return "end of file";
+        const char c = t_[i_];
+        if (IsRunChar(c))
+            return Quote(RunAt(i_));
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7F) {
+            static const char kHex[] = "0123456789abcdef";
+            return std::string("'\\x") + kHex[u >> 4] + kHex[u & 15] + "'";
+        }
+        return Quote(t_.substr(i_, Utf8Length(t_, i_)));
+    }
+
+    std::string_view Word() {
+        const std::size_t start = i_;
+        if (!AtEnd() && IsLetter(t_[i_]))
+            while (!AtEnd() && IsWordChar(t_[i_]))
+                ++i_;
+        return t_.substr(start, i_ - start);
+    }
+
+    void Expect(char c, const std::string& what) {
+        SkipSpace();
+        if (Peek() != c)
+            Fail(Here(), "expected " + what + ", found " + Found());
+        ++i_;
+    }
+
+    Number ReadNumber(std::string_view name, bool x_may_follow = false);
+    Number ReadPositive(std::string_view name, bool x_may_follow = false);
+    std::uint8_t ReadColorComponent(std::string_view name);
+    template <typename Component> void ReadTriple(std::string_view name, Component component);
+    Color ReadColor(std::string_view name);
+    Sphere ReadSphere();
+};
+
+// A decimal number: optional sign, digits with an optional fraction, an
+// optional exponent; read to the nearest double by std::from_chars.
+Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
+    SkipSpace();
+    const Position p = Here();
+    const std::size_t start = i_;
+    std::size_t j = i_;
+    const auto digits = [&] {
+        const std::size_t from = j;
+        while (j < t_.size() && IsDigit(t_[j]))
+            ++j;
+        return j - from;
+    };
+    if (j < t_.size() && (t_[j] == '+' || t_[j] == '-'))
+        ++j;
+    std::size_t mantissa = digits();
+    if (j < t_.size() && t_[j] == '.') {
+        ++j;
+        mantissa += digits();
+    }
+    const std::string_view run = RunAt(start);
+    if (mantissa == 0) {
+        std::string word(run.substr(run.empty() || IsLetter(run[0]) ? 0 : 1));
+        for (char& c : word)
+            c = (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c;
+        if (word == "nan" || word == "inf" || word == "infinity")
+            Fail(p, Quote(run) + " is not a finite number; '" + std::string(name) +
+                        "' takes a decimal number such as 1.5");
+        Fail(p, "expected a number for '" + std::string(name) + "', found " + Found());
+    }
+    if (j < t_.size() && (t_[j] == 'e' || t_[j] == 'E')) {
+        std::size_t k = j + 1;
+        if (k < t_.size() && (t_[k] == '+' || t_[k] == '-'))
+            ++k;
+        if (k < t_.size() && IsDigit(t_[k])) {
+            j = k;
+            digits();
+        }
+    }
+    if (j < t_.size() && (IsWordChar(t_[j]) || t_[j] == '.') && !(x_may_follow && t_[j] == 'x')) {
+        const std::size_t sign = (run[0] == '+' || run[0] == '-') ? 1 : 0;
+        if (run.size() > sign + 1 && run[sign] == '0' &&
+            (run[sign + 1] == 'x' || run[sign + 1] == 'X'))
+            Fail(p, Quote(run) + " is hexadecimal; numbers here are decimal, such as 1.5 or 3e-8");
+        Fail(p, Quote(run) + " is not a number; numbers are decimal, such as -1.5, .5 or 3e-8");
+    }
+    const std::string_view text = t_.substr(start, j - start);
+    const std::string_view digits_text = text[0] == '+' ? text.substr(1) : text;
+    double value = 0;
+    const auto [end, ec] =
+        std::from_chars(digits_text.data(), digits_text.data() + digits_text.size(), value);
+    const double magnitude = std::fabs(value);
+    if (ec == std::errc::result_out_of_range || end != digits_text.data() + digits_text.size() ||
+        (value != 0 && (magnitude < kMinMagnitude || magnitude > kMaxMagnitude)))
+        Fail(p, Quote(text) + " is out of range: a number must be 0 or of magnitude 1e-30 to 1e30");
+    i_ = j;
+    return {value, p, text};
+}
+
+Number Parser::ReadPositive(std::string_view name, bool x_may_follow) {
+    const Number n = ReadNumber(name, x_may_follow);
+    if (!(n.value > 0))
+        Fail(n.position, std::string(name) + " must be > 0, found " + Quote(n.text));
+    return n;
+}
+
+// An integer 0..255 written with digits only.
+std::uint8_t Parser::ReadColorComponent(std::string_view name) {
+    SkipSpace();
+    const Position p = Here();
+    const std::string_view run = RunAt(i_);
+    const std::string what = "a component of '" + std::string(name) + "' ";
+    if (run.empty())
+        Fail(p,
+             "expected a color component 0..255 for '" + std::string(name) + "', found " + Found());
+    if (run[0] == '-' && run.size() > 1 && (IsDigit(run[1]) || run[1] == '.'))
+        Fail(p, what + "is an integer 0..255; " + Quote(run) + " is negative");
+    std::size_t n = 0;
+    while (n < run.size() && IsDigit(run[n]))
+        ++n;
+    if (n == 0 || n != run.size())
+        Fail(p, what + "is an integer 0..255 written with digits only, found " + Quote(run));
+    const std::size_t first = std::min(run.find_first_not_of('0'), n - 1);
+    const std::string_view significant = run.substr(first);
+    int value = 0;
+    for (char c : significant.substr(0, 4))
+        value = value * 10 + (c - '0');
+    if (significant.size() > 3 || value > 255)
+        Fail(p, what + "is an integer 0..255; " + Quote(run) + " is over 255");
+    i_ += run.size();
+    return static_cast<std::uint8_t>(value);
+}
+
+// "(A, B, C)", calling component(k) to read the k-th value.
+template <typename Component> void Parser::ReadTriple(std::string_view name, Component component) {
+    const std::string key = Quote(name);
+    Expect('(', "'(' to open the three components of " + key);
+    for (int k = 0; k < 3; ++k) {
+        if (k > 0) {
+            SkipSpace();
+            if (Peek() == ')')
+                Fail(Here(), key + " needs 3 components, found " + std::to_string(k));
+            Expect(',', "',' after component " + std::to_string(k) + " of " + key);
+        }
+        component(k);
+    }
+    SkipSpace();
+    if (Peek() == ',')
+        Fail(Here(), key + " needs 3 components, found more");
+    Expect(')', "')' to close " + key);
+}
+
+Color Parser::ReadColor(std::string_view name) {
+    std::array<std::uint8_t, 3> rgb{};
+    ReadTriple(name, [&](int k) { rgb[k] = ReadColorComponent(name); });
+    return {rgb[0], rgb[1], rgb[2]};
+}
+
+// "{ center = (x, y, z) radius = r color = (r, g, b) }", fields in any order.
+Sphere Parser::ReadSphere() {
+    SkipSpace();
+    const Position open = Here();
+    Expect('{', "'{' after 'sphere'");
+    Sphere sphere{};
+    std::array<std::optional<Position>, kFields.size()> seen;
+    for (;;) {
+        SkipSpace();
+        const Position p = Here();
+        if (AtEnd())
+            Fail(p,
+                 "expected '}' to close the sphere opened at " + At(open) + ", found end of file");
+        if (Peek() == '}') {
+            ++i_;
+            std::string missing;
+            for (std::size_t f = 0; f < kFields.size(); ++f)
+                if (!seen[f])
+                    missing += (missing.empty() ? "'" : ", '") + std::string(kFields[f]) + "'";
+            if (!missing.empty())
+                Fail(p,
+                     "this sphere has no " + missing + "; a sphere needs center, radius and color");
+            return sphere;
+        }
+        const std::string_view field = Word();
+        if (field.empty())
+            Fail(p, "expected a sphere field (center, radius or color) or '}', found " + Found());
+        const int f = IndexOf(field, kFields);
+        if (f < 0 && IndexOf(field, kKeys) >= 0)
+            Fail(p, Quote(field) +
+                        " cannot appear inside a sphere; is the '}' of the sphere opened at " +
+                        At(open) + " missing?");
+        if (f < 0)
+            Fail(p, "unknown sphere field " + Quote(field) + DidYouMean(field, kFields));
+        if (seen[f])
+            Fail(p, "duplicate field " + Quote(field) + " in this sphere (first given at " +
+                        At(*seen[f]) + ")");
+        seen[f] = p;
+        Expect('=', "'=' after " + Quote(field));
+        if (field == "center") {
+            ReadTriple(field, [&](int k) { sphere.center[k] = ReadNumber(field).value; });
+        } else if (field == "radius") {
+            sphere.radius = ReadPositive(field).value;
+        } else {
+            sphere.color = ReadColor(field);
+        }
+    }
+}
+
+Scene Parser::Parse() {
+    Scene scene;
+    std::array<std::optional<Position>, kKeys.size()> seen;
+    if (t_.substr(0, 3) == "\xEF\xBB\xBF")
+        i_ = 3; // a byte-order mark, as some editors write, is not text
+    for (;;) {
+        SkipSpace();
+        if (AtEnd())
+            break;
+        const Position p = Here();
+        const std::string_view key = Word();
+        if (key.empty() && Peek() == '}')
+            Fail(p, "unexpected '}': no sphere block is open");
+        if (key.empty())
+            Fail(p, "expected a key (viewport_size, projection_plane_d, background_color or "
+                    "sphere), found " +
+                        Found());
+        const int k = IndexOf(key, kKeys);
+        if (k < 0 && IndexOf(key, kFields) >= 0)
+            Fail(p, Quote(key) + " is a sphere field; it belongs inside sphere { ... }");
+        if (k < 0)
+            Fail(p, "unknown key " + Quote(key) + DidYouMean(key, kKeys));
+        if (key == "sphere") {
+            if (scene.spheres.size() == kMaxSpheres)
+                Fail(p, "too many spheres: a scene holds at most " + std::to_string(kMaxSpheres));
+            scene.spheres.push_back(ReadSphere());
+            continue;
+        }
+        if (seen[k])
+            Fail(p, "duplicate key " + Quote(key) + " (first given at " + At(*seen[k]) + ")");
+        seen[k] = p;
+        Expect('=', "'=' after " + Quote(key));
+        if (key == "viewport_size") {
+            scene.Vw = ReadPositive("the viewport width", true).value;
+            Expect('x', "'x' between the viewport's width and height");
+            scene.Vh = ReadPositive("the viewport height").value;
+        } else if (key == "projection_plane_d") {
+            scene.d = ReadPositive(key).value;
+        } else {
+            scene.background_color = ReadColor(key);
+        }
+    }
+    for (int required : {0, 1})
+        if (!seen[required])
+            Fail(Here(), "missing required key '" + std::string(kKeys[required]) + "'");
+    return scene;
+}
+
+// Positionless faults of the whole text: size, emptiness, NUL bytes, UTF-8.
+void CheckText(std::string_view text, const std::string& filename) {
+    const std::string prefix = filename + ": error: ";
+    if (text.size() > kMaxSceneFileBytes)
+        throw SceneError(prefix + "the file is larger than 1 MiB (" + std::to_string(text.size()) +
+                         " bytes); a scene file holds at most " +
+                         std::to_string(kMaxSceneFileBytes) + " bytes");
+    if (text.empty())
+        throw SceneError(prefix + "the file is empty; a scene needs at least viewport_size "
+                                  "and projection_plane_d");
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < text.size();) {
+        const std::string where = " at line " + std::to_string(line) + ", byte " +
+                                  std::to_string(i - line_start + 1) + " of the line";
+        if (text[i] == '\0')
+            throw SceneError(prefix + "the file holds a NUL byte" + where + "; a scene is text");
+        const std::size_t n = Utf8Length(text, i);
+        if (n == 0)
+            throw SceneError(prefix + "the file is not valid UTF-8" + where);
+        if (text[i] == '\n') {
+            ++line;
+            line_start = i + 1;
+        }
+        i += n;
+    }
+}
+
+} // namespace
+
+Scene ParseScene(std::string_view text, const std::string& filename) {
+    CheckText(text, filename);
+    return Parser(text, filename).Parse();
+}
+
+Scene LoadSceneFile(const std::string& path) {
+    const std::string prefix = path + ": error: ";
+    // O_NONBLOCK so that a FIFO without a writer cannot hang the open.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0)
+        throw SceneError(prefix + "cannot open the scene file: " + std::strerror(errno));
+    struct stat info {};
+    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+        const bool folder = S_ISDIR(info.st_mode);
+        ::close(fd);
+        throw SceneError(prefix + (folder ? "is a folder, not a scene file"
+                                          : "is not a regular file, not a scene file"));
+    }
+    // Read at most one byte past the limit: enough to know the file is too large.
+    std::string text(kMaxSceneFileBytes + 1, '\0');
+    std::size_t size = 0;
+    while (size < text.size()) {
+        const ssize_t n = ::read(fd, text.data() + size, text.size() - size);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            const int error = errno;
+            ::close(fd);
+            throw SceneError(prefix + "cannot read the scene file: " + std::strerror(error));
+        }
+        if (n == 0)
+            break;
+        size += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+    if (size > kMaxSceneFileBytes)
+        throw SceneError(prefix + "the file is larger than 1 MiB (" +
+                         std::to_string(static_cast<long long>(info.st_size)) +
+                         " bytes); a scene file holds at most " +
+                         std::to_string(kMaxSceneFileBytes) + " bytes");
+    text.resize(size);
+    return ParseScene(text, path);
+}
 
 } // namespace cgfs

@@ -3,11 +3,21 @@
 
 #include "scene.h"
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace cgfs {
+
+// What a scene file may hold; larger files and more spheres are refused.
+constexpr std::size_t kMaxSceneFileBytes = std::size_t{1} << 20; // 1 MiB
+constexpr std::size_t kMaxSpheres = 10000;
+
+// A number in a scene is 0 or of magnitude within [kMinMagnitude, kMaxMagnitude],
+// so that the squares and products of Listing 2-5 stay finite and normal in double.
+constexpr double kMinMagnitude = 1e-30;
+constexpr double kMaxMagnitude = 1e30;
 
 // what() is the whole message: "FILE:LINE:COL: error: WHAT" or "FILE: error: WHAT".
 struct SceneError : std::runtime_error {
