@@ -1,13 +1,175 @@
 #include "probe.h"
 
+#include "intersect_ray_sphere.h"
+
+#include <cstdio>
 #include <ostream>
 #include <stdexcept>
 
 namespace cgfs {
 
-// PROVISIONAL: replaced by the probe.
-void PrintProbe(std::ostream&, const Scene&, int, int, int, int, const Variant&) {
-    throw std::logic_error("--probe is not built yet");
+namespace {
+
+// Enough digits to round-trip in each precision.
+std::string Num(float v) {
+    char s[64];
+    std::snprintf(s, sizeof s, "%.9g", static_cast<double>(v));
+    return s;
+}
+std::string Num(double v) {
+    char s[64];
+    std::snprintf(s, sizeof s, "%.17g", v);
+    return s;
+}
+std::string Num(long double v) {
+    char s[80];
+    std::snprintf(s, sizeof s, "%.21Lg", v);
+    return s;
+}
+
+// "(x, y, z)", appended piece by piece (GCC 12 warns falsely on "(" + string).
+std::string Triple(const std::string& x, const std::string& y, const std::string& z) {
+    std::string s = "(";
+    s.append(x).append(", ").append(y).append(", ").append(z).append(")");
+    return s;
+}
+
+template <typename T> std::string Num(const Vec3<T>& v) {
+    return Triple(Num(v.x), Num(v.y), Num(v.z));
+}
+
+std::string Num(Color c) {
+    return Triple(std::to_string(c.r), std::to_string(c.g), std::to_string(c.b));
+}
+
+std::string YesNo(bool b) {
+    return b ? "yes" : "no";
+}
+
+constexpr std::size_t kNameWidth = 30;
+
+// One named value a line, the values in one column.
+void Line(std::ostream& out, const std::string& name, const std::string& value) {
+    out << name;
+    for (std::size_t i = name.size(); i < kNameWidth; ++i)
+        out << ' ';
+    out << value << '\n';
+}
+
+// Calls f.template operator()<T, IntersectRaySphere, Discriminant>() for the
+// variant's floating-point arithmetic: the one place that lists the formulas.
+template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) {
+    if (variant.quadratic != Quadratic::book)
+        throw std::logic_error("--probe: the " + Name(variant) + " variant is not built yet");
+    switch (variant.precision) {
+    case Precision::float_:
+        return f.template operator()<float, IntersectRaySphere<float>, BookDiscriminant<float>>();
+    case Precision::long_double:
+        return f.template
+        operator()<long double, IntersectRaySphere<long double>, BookDiscriminant<long double>>();
+    case Precision::double_:
+        break;
+    case Precision::exact:
+        throw std::logic_error("--probe: the exact variant is not built yet");
+    }
+    return f.template operator()<double, IntersectRaySphere<double>, BookDiscriminant<double>>();
+}
+
+template <typename T>
+void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, const PixelProbe<T>& p,
+                     const Variant& variant) {
+    const std::string discriminant_name = variant.quadratic == Quadratic::book
+                                              ? "  discriminant = b^2 - 4ac"
+                                              : "  discriminant (stable form)";
+    Line(out, "variant", Name(variant));
+    Line(out, "C_w", std::to_string(Cw));
+    Line(out, "C_h", std::to_string(Ch));
+    Line(out, "C_x", std::to_string(p.Cx));
+    Line(out, "C_y", std::to_string(p.Cy));
+    Line(out, "S_x", std::to_string(p.Sx));
+    Line(out, "S_y", std::to_string(p.Sy));
+    Line(out, "V_w", Num(scene.Vw));
+    Line(out, "V_h", Num(scene.Vh));
+    Line(out, "d", Num(scene.d));
+    Line(out, "O", Num(p.O));
+    Line(out, "V_x = C_x * V_w / C_w", Num(p.V.x));
+    Line(out, "V_y = C_y * V_h / C_h", Num(p.V.y));
+    Line(out, "V_z = d", Num(p.V.z));
+    Line(out, "D = V - O", Num(p.D));
+    Line(out, "t_min", Num(p.t_min));
+    Line(out, "t_max", Num(p.t_max));
+    for (std::size_t i = 0; i < p.spheres.size(); ++i) {
+        const Sphere& sphere = scene.spheres[i];
+        const SphereProbe<T>& s = p.spheres[i];
+        Line(out, "sphere", std::to_string(i));
+        Line(out, "  center C", Num(sphere.center));
+        Line(out, "  radius r", Num(sphere.radius));
+        Line(out, "  color", Num(sphere.color));
+        Line(out, "  CO = O - C", Num(s.quadratic.CO));
+        Line(out, "  a = <D, D>", Num(s.quadratic.a));
+        Line(out, "  b = 2<CO, D>", Num(s.quadratic.b));
+        Line(out, "  c = <CO, CO> - r^2", Num(s.quadratic.c));
+        Line(out, discriminant_name, Num(s.discriminant));
+        Line(out, "  t1", Num(s.t1));
+        Line(out, "  t1 in [t_min, t_max]", YesNo(s.t1_in_range));
+        Line(out, "  t2", Num(s.t2));
+        Line(out, "  t2 in [t_min, t_max]", YesNo(s.t2_in_range));
+    }
+    Line(out, "closest_sphere",
+         p.closest_sphere < 0 ? "NULL (background)" : std::to_string(p.closest_sphere));
+    Line(out, "closest_t", Num(p.closest_t));
+    Line(out, "color", Num(p.color));
+}
+
+} // namespace
+
+void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
+    const int x_begin = -(Cw / 2), x_end = Cw - Cw / 2;
+    const int y_begin = -(Ch / 2), y_end = Ch - Ch / 2;
+    if (x < x_begin || x >= x_end || y < y_begin || y >= y_end)
+        throw UsageError("--probe " + std::to_string(x) + "," + std::to_string(y) +
+                         ": not on the " + std::to_string(Cw) + "x" + std::to_string(Ch) +
+                         " canvas, where C_x runs " + std::to_string(x_begin) + ".." +
+                         std::to_string(x_end - 1) + " and C_y " + std::to_string(y_begin) + ".." +
+                         std::to_string(y_end - 1));
+}
+
+ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {
+    return WithFormula(
+        variant, [&]<typename T, auto Intersect, auto Discriminant>() {
+            const PixelProbe<T> p = ProbePixel<T, Intersect, Discriminant>(scene, Cw, Ch, x, y);
+            return ProbeResult{p.Cx, p.Cy, p.closest_sphere, static_cast<long double>(p.closest_t),
+                               p.color};
+        });
+}
+
+std::string ProbeSummary(const ProbeResult& r, const Variant& variant) {
+    std::string text = "C = (" + std::to_string(r.Cx) + ", " + std::to_string(r.Cy) + "): ";
+    if (r.sphere < 0)
+        return text + "background";
+    std::string t;
+    switch (variant.precision) {
+    case Precision::float_:
+        t = Num(static_cast<float>(r.t));
+        break;
+    case Precision::double_:
+        t = Num(static_cast<double>(r.t));
+        break;
+    case Precision::long_double:
+    case Precision::exact:
+        t = Num(r.t);
+        break;
+    }
+    return text + "sphere " + std::to_string(r.sphere) + ", t = " + t;
+}
+
+void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
+                const Variant& variant) {
+    WithFormula(
+        variant, [&]<typename T, auto Intersect, auto Discriminant>() {
+            PrintPixelProbe(out, scene, Cw, Ch,
+                            ProbePixel<T, Intersect, Discriminant>(scene, Cw, Ch, x, y), variant);
+        });
 }
 
 } // namespace cgfs

@@ -1,15 +1,112 @@
 #pragma once
-// --probe X,Y: every value the chapter computes for one canvas pixel.
+// --probe X,Y: every value the chapter computes for one canvas pixel, and the
+// few the window's title shows for the pixel under the mouse.
 
+#include "canvas.h"
+#include "canvas_to_viewport.h"
+#include "command_line.h"
+#include "ray_meets_sphere.h"
 #include "scene.h"
 #include "variant.h"
 
 #include <iosfwd>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace cgfs {
 
+// Listing 2-5's values for one sphere, for the ray through the probed pixel.
+template <typename T> struct SphereProbe {
+    RaySphereQuadratic<T> quadratic; // CO, a, b, c (E9, E11)
+    T discriminant;                  // the formula's own, b^2 - 4ac for the book's
+    T t1, t2;                        // what the formula returns (E13)
+    bool t1_in_range, t2_in_range;   // Listing 2-4's t in [t_min, t_max]
+};
+
+// Listing 2-2 to 2-5 for canvas pixel (Cx, Cy), every intermediate kept.
+template <typename T> struct PixelProbe {
+    int Cx, Cy, Sx, Sy;
+    Vec3<T> O, V, D;
+    T t_min, t_max;
+    std::vector<SphereProbe<T>> spheres;
+    int closest_sphere; // index into scene.spheres; -1 for NULL, the background
+    T closest_t;
+    Color color;
+};
+
+// The book's discriminant, b*b - 4*a*c, with Listing 2-5's operations in its order.
+template <typename T> T BookDiscriminant(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
+    const RaySphereQuadratic<T> q = RayMeetsSphere(O, D, sphere);
+    return q.b * q.b - 4 * q.a * q.c;
+}
+
+// Throws UsageError (exit 2 on the command line) unless (x, y) lies on the
+// Cw x Ch canvas, x in [-floor(Cw/2), ceil(Cw/2)) and likewise y.
+void CheckProbeCoordinates(int Cw, int Ch, int x, int y);
+
+// Listing 2-2's body for one pixel with IntersectRaySphere and Discriminant of
+// one formula; the choice repeats Listing 2-4 so that it agrees with TraceRay.
+template <typename T, auto IntersectRaySphere, auto Discriminant>
+PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
+    CheckProbeCoordinates(Cw, Ch, x, y);
+    PixelProbe<T> p{};
+    p.Cx = x;
+    p.Cy = y;
+    p.Sx = ScreenX(Cw, x);
+    p.Sy = ScreenY(Ch, y);
+    p.O = Vec3<T>(0, 0, 0);
+    p.V = CanvasToViewport<T>(x, y, Cw, Ch, scene);
+    p.D = p.V - p.O;
+    p.t_min = T(1);
+    p.t_max = std::numeric_limits<T>::infinity();
+    p.closest_sphere = -1;
+    p.closest_t = std::numeric_limits<T>::infinity();
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& sphere = scene.spheres[i];
+        SphereProbe<T> s{};
+        s.quadratic = RayMeetsSphere(p.O, p.D, sphere);
+        s.discriminant = Discriminant(p.O, p.D, sphere);
+        std::tie(s.t1, s.t2) = IntersectRaySphere(p.O, p.D, sphere);
+        s.t1_in_range = p.t_min <= s.t1 && s.t1 <= p.t_max;
+        s.t2_in_range = p.t_min <= s.t2 && s.t2 <= p.t_max;
+        if (s.t1_in_range && s.t1 < p.closest_t) {
+            p.closest_t = s.t1;
+            p.closest_sphere = static_cast<int>(i);
+        }
+        if (s.t2_in_range && s.t2 < p.closest_t) {
+            p.closest_t = s.t2;
+            p.closest_sphere = static_cast<int>(i);
+        }
+        p.spheres.push_back(s);
+    }
+    p.color = p.closest_sphere < 0
+                  ? scene.background_color
+                  : scene.spheres[static_cast<std::size_t>(p.closest_sphere)].color;
+    return p;
+}
+
+// What the window's title shows for the pixel under the mouse: one ray, no text.
+struct ProbeResult {
+    int Cx = 0, Cy = 0;
+    int sphere = -1; // index into scene.spheres; -1 for the background
+    long double t = std::numeric_limits<long double>::infinity(); // closest_t, exact
+                                                                  // but for --precision exact
+    Color color;
+};
+
+// The variant's choice for canvas pixel (x, y); throws UsageError off the canvas.
+ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant);
+
+// "C = (0, -150): sphere 0, t = 2.1176470588235294" or "C = (0, 299): background",
+// t with the digits that round-trip in the variant's precision.
+std::string ProbeSummary(const ProbeResult& result, const Variant& variant);
+
 // Prints the probe of canvas pixel (x, y) (the book's centered coordinates)
-// of a Cw x Ch canvas, computed with the variant's arithmetic.
+// of a Cw x Ch canvas, computed with the variant's arithmetic; one named value
+// a line. Throws UsageError, before printing anything, when (x, y) is off the canvas.
 void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
                 const Variant& variant);
 
