@@ -39,8 +39,13 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
     }
 
     if (options.probe) {
-        PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
-                   options.probe->second, options.variant);
+        try {
+            PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
+                       options.probe->second, options.variant);
+        } catch (const UsageError& e) { // off the canvas
+            err << "chapter02_basic: error: " << e.what() << "\n";
+            return 2;
+        }
         return 0;
     }
 
