@@ -1,6 +1,7 @@
 #include "probe.h"
 
 #include "intersect_ray_sphere.h"
+#include "intersect_ray_sphere_stable.h"
 
 #include <cstdio>
 #include <ostream>
@@ -46,7 +47,7 @@ std::string YesNo(bool b) {
     return b ? "yes" : "no";
 }
 
-constexpr std::size_t kNameWidth = 30;
+constexpr std::size_t kNameWidth = 36;
 
 // One named value a line, the values in one column.
 void Line(std::ostream& out, const std::string& name, const std::string& value) {
@@ -58,21 +59,24 @@ void Line(std::ostream& out, const std::string& name, const std::string& value) 
 
 // Calls f.template operator()<T, IntersectRaySphere, Discriminant>() for the
 // variant's floating-point arithmetic: the one place that lists the formulas.
+template <typename T, typename F> decltype(auto) WithQuadratic(Quadratic quadratic, F&& f) {
+    if (quadratic == Quadratic::stable)
+        return f.template operator()<T, IntersectRaySphereStable<T>, StableDiscriminant<T>>();
+    return f.template operator()<T, IntersectRaySphere<T>, BookDiscriminant<T>>();
+}
+
 template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) {
-    if (variant.quadratic != Quadratic::book)
-        throw std::logic_error("--probe: the " + Name(variant) + " variant is not built yet");
     switch (variant.precision) {
     case Precision::float_:
-        return f.template operator()<float, IntersectRaySphere<float>, BookDiscriminant<float>>();
+        return WithQuadratic<float>(variant.quadratic, f);
     case Precision::long_double:
-        return f.template
-        operator()<long double, IntersectRaySphere<long double>, BookDiscriminant<long double>>();
+        return WithQuadratic<long double>(variant.quadratic, f);
     case Precision::double_:
         break;
     case Precision::exact:
         throw std::logic_error("--probe: the exact variant is not built yet");
     }
-    return f.template operator()<double, IntersectRaySphere<double>, BookDiscriminant<double>>();
+    return WithQuadratic<double>(variant.quadratic, f);
 }
 
 template <typename T>
@@ -80,7 +84,7 @@ void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, cons
                      const Variant& variant) {
     const std::string discriminant_name = variant.quadratic == Quadratic::book
                                               ? "  discriminant = b^2 - 4ac"
-                                              : "  discriminant (stable form)";
+                                              : "  discriminant = 4a(r^2 - <l, l>)";
     Line(out, "variant", Name(variant));
     Line(out, "C_w", std::to_string(Cw));
     Line(out, "C_h", std::to_string(Ch));

@@ -37,9 +37,9 @@ template <typename T> struct PixelProbe {
     Color color;
 };
 
-// The book's discriminant, b*b - 4*a*c, with Listing 2-5's operations in its order.
-template <typename T> T BookDiscriminant(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
-    const RaySphereQuadratic<T> q = RayMeetsSphere(O, D, sphere);
+// The book's discriminant, b*b - 4*a*c, with Listing 2-5's operations in its
+// order; the signature of StableDiscriminant, so that either fills ProbePixel.
+template <typename T> T BookDiscriminant(const RaySphereQuadratic<T>& q, Vec3<T>, const Sphere&) {
     return q.b * q.b - 4 * q.a * q.c;
 }
 
@@ -68,7 +68,7 @@ PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
         const Sphere& sphere = scene.spheres[i];
         SphereProbe<T> s{};
         s.quadratic = RayMeetsSphere(p.O, p.D, sphere);
-        s.discriminant = Discriminant(p.O, p.D, sphere);
+        s.discriminant = Discriminant(s.quadratic, p.D, sphere);
         std::tie(s.t1, s.t2) = IntersectRaySphere(p.O, p.D, sphere);
         s.t1_in_range = p.t_min <= s.t1 && s.t1 <= p.t_max;
         s.t2_in_range = p.t_min <= s.t2 && s.t2 <= p.t_max;
