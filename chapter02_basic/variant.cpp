@@ -1,26 +1,160 @@
 #include "variant.h"
 
+#include "intersect_ray_sphere.h"
+#include "intersect_ray_sphere_stable.h"
 #include "render.h"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
+
+#if __has_include("exact_render.h")
+#include "exact_render.h"
+#define CGFS_HAVE_EXACT_RENDER 1
+#endif
 
 namespace cgfs {
 
-// PROVISIONAL: only the book's formula in the three floating-point types.
-std::optional<std::string> CheckRange(const Variant&, const Scene&) { return std::nullopt; }
+namespace {
 
-void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas) {
-    if (variant.quadratic != Quadratic::book || variant.precision == Precision::exact)
-        throw std::logic_error("variant " + Name(variant) + " is not built yet");
-    switch (variant.precision) {
+// docs/precision.md, "Ranges": scale(b*b) >= m^4 / 2^26 must be normal and
+// 24 M^4, the largest of b*b, 4ac and both discriminants, must stay finite.
+template <typename T> MagnitudeRange Derived() {
+    const long double lambda = std::numeric_limits<T>::min();
+    const long double omega = std::numeric_limits<T>::max();
+    return {double(std::sqrt(std::sqrt(lambda * 0x1p26L))),
+            double(std::min<long double>(std::sqrt(std::sqrt(omega / 32)),
+                                         std::numeric_limits<double>::max()))};
+}
+
+const MagnitudeRange kEveryFiniteDouble{std::numeric_limits<double>::denorm_min(),
+                                        std::numeric_limits<double>::max()};
+
+std::string Shortest(double v) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+std::string RangeText(const MagnitudeRange& range) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "[%g, %g]", range.min, range.max);
+    return buffer;
+}
+
+// One scene number and how a message names it.
+struct Value {
+    std::string name;
+    double v;
+    bool positive; // radius, Vw, Vh, d must be > 0; a center coordinate may be 0
+};
+
+std::vector<Value> SceneValues(const Scene& scene) {
+    std::vector<Value> values = {{"viewport_size Vw", scene.Vw, true},
+                                 {"viewport_size Vh", scene.Vh, true},
+                                 {"projection_plane_d", scene.d, true}};
+    for (std::size_t i = 0; i < scene.spheres.size(); i++) {
+        const Sphere& s = scene.spheres[i];
+        const std::string sphere = "sphere " + std::to_string(i + 1) + " ";
+        values.push_back({sphere + "center x", s.center.x, false});
+        values.push_back({sphere + "center y", s.center.y, false});
+        values.push_back({sphere + "center z", s.center.z, false});
+        values.push_back({sphere + "radius", s.radius, true});
+    }
+    return values;
+}
+
+bool Holds(Precision precision, const std::vector<Value>& values) {
+    const MagnitudeRange range = StatedRange(precision);
+    for (const Value& value : values)
+        if (!range.Holds(value.v))
+            return false;
+    return true;
+}
+
+template <typename T> void RenderWith(Quadratic quadratic, const Scene& scene, Canvas& canvas) {
+    if (quadratic == Quadratic::stable)
+        Render<T, IntersectRaySphereStable<T>>(scene, canvas);
+    else
+        Render<T, IntersectRaySphere<T>>(scene, canvas);
+}
+
+} // namespace
+
+MagnitudeRange DerivedRange(Precision precision) {
+    switch (precision) {
     case Precision::float_:
-        return Render<float>(scene, canvas);
+        return Derived<float>();
     case Precision::double_:
-        return Render<double>(scene, canvas);
+        return Derived<double>();
     case Precision::long_double:
-        return Render<long double>(scene, canvas);
+        return Derived<long double>();
     case Precision::exact:
         break;
+    }
+    return kEveryFiniteDouble; // rationals neither overflow nor underflow
+}
+
+MagnitudeRange StatedRange(Precision precision) {
+    switch (precision) {
+    case Precision::float_:
+        return {1e-7, 1e9};
+    case Precision::double_:
+        return {1e-70, 1e70};
+    case Precision::long_double: {
+        // x87's 15-bit exponent holds every double; a 64-bit long double is a double.
+        const MagnitudeRange derived = Derived<long double>();
+        return derived.min <= kEveryFiniteDouble.min && derived.max >= kEveryFiniteDouble.max
+                   ? kEveryFiniteDouble
+                   : StatedRange(Precision::double_);
+    }
+    case Precision::exact:
+        break;
+    }
+    return kEveryFiniteDouble;
+}
+
+std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene) {
+    const std::vector<Value> values = SceneValues(scene);
+    for (const Value& value : values) {
+        if (!std::isfinite(value.v))
+            return value.name + " " + Shortest(value.v) + " is not a finite number";
+        if (value.positive && !(value.v > 0))
+            return value.name + " " + Shortest(value.v) + " must be > 0";
+    }
+    const MagnitudeRange range = StatedRange(variant.precision);
+    for (const Value& value : values) {
+        if (range.Holds(value.v))
+            continue;
+        std::string message = value.name + " " + Shortest(value.v) +
+                              " is outside the range of --precision " + Name(variant.precision) +
+                              ", magnitudes " + RangeText(range);
+        for (Precision wider :
+             {Precision::float_, Precision::double_, Precision::long_double, Precision::exact})
+            if (Holds(wider, values))
+                return message + "; --precision " + Name(wider) + " holds this scene";
+        return message;
+    }
+    return std::nullopt;
+}
+
+void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas) {
+    switch (variant.precision) {
+    case Precision::float_:
+        return RenderWith<float>(variant.quadratic, scene, canvas);
+    case Precision::double_:
+        return RenderWith<double>(variant.quadratic, scene, canvas);
+    case Precision::long_double:
+        return RenderWith<long double>(variant.quadratic, scene, canvas);
+    case Precision::exact:
+#ifdef CGFS_HAVE_EXACT_RENDER
+        return RenderExact(scene, canvas);
+#else
+        throw std::logic_error("--precision exact: RenderExact (exact_render.h) is not built yet");
+#endif
     }
 }
 

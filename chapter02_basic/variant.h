@@ -1,12 +1,14 @@
 #pragma once
 // The variants of the chapter's arithmetic: the scalar type of CanvasToViewport
-// through TraceRay, and the formula for the roots (docs/accuracy.md).
+// through TraceRay, and the formula for the roots (docs/precision.md).
 
 #include "canvas.h"
 #include "scene.h"
 
+#include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cgfs {
 
@@ -30,12 +32,26 @@ std::optional<Quadratic> ParseQuadratic(const std::string& text);
 // Every variant, in the order the window cycles them and the study lists them.
 const std::vector<Variant>& AllVariants();
 
+// The magnitudes a precision handles without overflow or underflow in the ray
+// math, for any canvas up to 16384 x 16384 (derived in docs/precision.md): every
+// scene number (center coordinates, radii, Vw, Vh, d) is 0 or has |v| in [min, max].
+struct MagnitudeRange {
+    double min, max;
+    bool Holds(double v) const { return v == 0 || (min <= std::abs(v) && std::abs(v) <= max); }
+};
+
+// The bounds that follow from the type's limits: min^4 / 2^26 and 32 max^4 stay normal.
+MagnitudeRange DerivedRange(Precision precision);
+// The range each precision promises and CheckRange enforces, inside DerivedRange.
+MagnitudeRange StatedRange(Precision precision);
+
 // Why the scene's magnitudes fall outside what the precision handles without
 // overflow or underflow (naming the value and a precision that holds it), or
 // nothing when they are inside.
 std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene);
 
-// Listing 2-2 with the variant's arithmetic.
+// Listing 2-2 with the variant's arithmetic. Outside CheckRange the image may be
+// wrong, but nothing crashes.
 void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas);
 
 } // namespace cgfs
