@@ -211,7 +211,7 @@ class Parser {
     }
 
     Number ReadNumber(std::string_view name, bool x_may_follow = false);
-    Number ReadPositive(std::string_view name, bool x_may_follow = false);
+    Number ReadPositive(std::string_view name, std::string_view subject, bool x_may_follow = false);
     std::uint8_t ReadColorComponent(std::string_view name);
     template <typename Component> void ReadTriple(std::string_view name, Component component);
     Color ReadColor(std::string_view name);
@@ -277,10 +277,11 @@ Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
     return {value, p, text};
 }
 
-Number Parser::ReadPositive(std::string_view name, bool x_may_follow) {
+// `subject` names the value in the message: "the radius must be > 0".
+Number Parser::ReadPositive(std::string_view name, std::string_view subject, bool x_may_follow) {
     const Number n = ReadNumber(name, x_may_follow);
     if (!(n.value > 0))
-        Fail(n.position, std::string(name) + " must be > 0, found " + Quote(n.text));
+        Fail(n.position, std::string(subject) + " must be > 0, found " + Quote(n.text));
     return n;
 }
 
@@ -378,7 +379,7 @@ Sphere Parser::ReadSphere() {
         if (field == "center") {
             ReadTriple(field, [&](int k) { sphere.center[k] = ReadNumber(field).value; });
         } else if (field == "radius") {
-            sphere.radius = ReadPositive(field).value;
+            sphere.radius = ReadPositive(field, "the radius").value;
         } else {
             sphere.color = ReadColor(field);
         }
@@ -418,11 +419,11 @@ Scene Parser::Parse() {
         seen[k] = p;
         Expect('=', "'=' after " + Quote(key));
         if (key == "viewport_size") {
-            scene.Vw = ReadPositive("the viewport width", true).value;
+            scene.Vw = ReadPositive(key, "the viewport width", true).value;
             Expect('x', "'x' between the viewport's width and height");
-            scene.Vh = ReadPositive("the viewport height").value;
+            scene.Vh = ReadPositive(key, "the viewport height").value;
         } else if (key == "projection_plane_d") {
-            scene.d = ReadPositive(key).value;
+            scene.d = ReadPositive(key, "d").value;
         } else {
             scene.background_color = ReadColor(key);
         }

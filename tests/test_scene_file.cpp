@@ -1,0 +1,393 @@
+// Scene files (docs/scenes.md): what parses, and the exact message for every bad input.
+
+#include "scene_file.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+using namespace cgfs;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kHeader = "viewport_size = 1 x 1\nprojection_plane_d = 1\n";
+
+// A header and one sphere whose body is `body`, one field a line from line 4.
+std::string SphereWith(const std::string& body) {
+    return kHeader + ("sphere {\n" + body + "}\n");
+}
+
+std::string MessageOf(std::string_view text) {
+    try {
+        ParseScene(text, "t.scene");
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+struct Bad {
+    const char* what;
+    std::string text;
+    std::string message; // after "t.scene:"
+};
+
+fs::path FreshFolder(const char* name) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("cgfs-scene-test-" + std::to_string(::getpid())) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void WriteFile(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+bool SameSphere(const Sphere& a, const Sphere& b) {
+    return a.center == b.center && a.radius == b.radius && a.color == b.color;
+}
+
+bool SameScene(const Scene& a, const Scene& b) {
+    return a.Vw == b.Vw && a.Vh == b.Vh && a.d == b.d && a.background_color == b.background_color &&
+           std::equal(a.spheres.begin(), a.spheres.end(), b.spheres.begin(), b.spheres.end(),
+                      SameSphere);
+}
+
+} // namespace
+
+TEST_CASE("scene file: every bad input names its line, column and text") {
+    const std::string center = "    center = (0, -1, 3)\n", radius = "    radius = 1\n",
+                      color = "    color = (255, 0, 0)\n";
+    const std::vector<Bad> cases = {
+        // keys and fields
+        {"unknown key", std::string(kHeader) + "shininess = 5\n",
+         "3:1: error: unknown key 'shininess'"},
+        {"misspelt key", "viewport_size = 1 x 1\nprojection_plane = 1\n",
+         "2:1: error: unknown key 'projection_plane'; did you mean 'projection_plane_d'?"},
+        {"misspelt key, other case", "Viewport_Size = 1 x 1\n",
+         "1:1: error: unknown key 'Viewport_Size'; did you mean 'viewport_size'?"},
+        {"misspelt sphere keyword", std::string(kHeader) + "spere {\n",
+         "3:1: error: unknown key 'spere'; did you mean 'sphere'?"},
+        {"misspelt field", SphereWith(center + "    radus = 1\n" + color),
+         "5:5: error: unknown sphere field 'radus'; did you mean 'radius'?"},
+        {"British spelling", SphereWith(center + radius + "    colour = (1, 2, 3)\n"),
+         "6:5: error: unknown sphere field 'colour'; did you mean 'color'?"},
+        {"unknown field", SphereWith(center + radius + color + "    shininess = 5\n"),
+         "7:5: error: unknown sphere field 'shininess'"},
+        {"duplicate key", "viewport_size = 1 x 1\nviewport_size = 2 x 2\n",
+         "2:1: error: duplicate key 'viewport_size' (first given at 1:1)"},
+        {"duplicate field", SphereWith(center + radius + "  radius = 2\n" + color),
+         "6:3: error: duplicate field 'radius' in this sphere (first given at 5:5)"},
+        {"a field outside a sphere", std::string(kHeader) + "radius = 1\n",
+         "3:1: error: 'radius' is a sphere field; it belongs inside sphere { ... }"},
+        {"missing viewport_size", "projection_plane_d = 1\n",
+         "2:1: error: missing required key 'viewport_size'"},
+        {"missing projection_plane_d, no final newline", "viewport_size = 1 x 1",
+         "1:22: error: missing required key 'projection_plane_d'"},
+        {"missing field, at the closing brace", SphereWith(center + color),
+         "6:1: error: this sphere has no 'radius'; a sphere needs center, radius and color"},
+        {"empty sphere", std::string(kHeader) + "sphere { }\n",
+         "3:10: error: this sphere has no 'center', 'radius', 'color'; a sphere needs center, "
+         "radius and color"},
+        {"missing '='", SphereWith("    center (0, -1, 3)\n"),
+         "4:12: error: expected '=' after 'center', found '('"},
+        // braces, parentheses, commas
+        {"missing '{'", std::string(kHeader) + "sphere\n    center = (0, 0, 0)\n",
+         "4:5: error: expected '{' after 'sphere', found 'center'"},
+        {"missing '}' at the end", std::string(kHeader) + "sphere {\n" + center + radius + color,
+         "7:1: error: expected '}' to close the sphere opened at 3:8, found end of file"},
+        {"missing '}' before the next sphere",
+         std::string(kHeader) + "sphere {\n" + center + radius + color + "sphere {\n",
+         "7:1: error: 'sphere' cannot appear inside a sphere; is the '}' of the sphere opened at "
+         "3:8 missing?"},
+        {"extra '}'", SphereWith(center + radius + color) + "}\n",
+         "8:1: error: unexpected '}': no sphere block is open"},
+        {"missing '('", SphereWith("    center = 0, -1, 3)\n"),
+         "4:14: error: expected '(' to open the three components of 'center', found '0'"},
+        {"missing ')'", SphereWith("    center = (0, -1, 3\n" + radius),
+         "5:5: error: expected ')' to close 'center', found 'radius'"},
+        {"extra '('", SphereWith("    center = ((0, -1, 3)\n"),
+         "4:15: error: expected a number for 'center', found '('"},
+        {"extra ')'", SphereWith("    radius = 1)\n"),
+         "4:15: error: expected a sphere field (center, radius or color) or '}', found ')'"},
+        {"missing ','", SphereWith("    center = (0 -1, 3)\n"),
+         "4:17: error: expected ',' after component 1 of 'center', found '-1'"},
+        {"doubled ','", SphereWith("    center = (0,, -1, 3)\n"),
+         "4:17: error: expected a number for 'center', found ','"},
+        {"trailing ','", SphereWith("    center = (0, -1, 3,)\n"),
+         "4:23: error: 'center' needs 3 components, found more"},
+        // components
+        {"two components", SphereWith("    center = (0, -1)\n"),
+         "4:20: error: 'center' needs 3 components, found 2"},
+        {"four components", SphereWith("    center = (0, -1, 3, 4)\n"),
+         "4:23: error: 'center' needs 3 components, found more"},
+        {"one color component", std::string(kHeader) + "background_color = (255)\n",
+         "3:24: error: 'background_color' needs 3 components, found 1"},
+        // trailing text
+        {"trailing number", "viewport_size = 1 x 1\nprojection_plane_d = 1 2\n",
+         "2:24: error: expected a key (viewport_size, projection_plane_d, background_color or "
+         "sphere), found '2'"},
+        {"trailing number in a sphere", SphereWith("    radius = 1 1\n"),
+         "4:16: error: expected a sphere field (center, radius or color) or '}', found '1'"},
+        {"a third viewport side", "viewport_size = 1 x 1 x 1\n", "1:23: error: unknown key 'x'"},
+        {"trailing symbol", std::string(kHeader) + ";\n",
+         "3:1: error: expected a key (viewport_size, projection_plane_d, background_color or "
+         "sphere), found ';'"},
+        {"trailing control character", std::string(kHeader) + "\x01\n",
+         "3:1: error: expected a key (viewport_size, projection_plane_d, background_color or "
+         "sphere), found '\\x01'"},
+        {"trailing non-ASCII text", std::string(kHeader) + "\xC3\xA9\n",
+         "3:1: error: expected a key (viewport_size, projection_plane_d, background_color or "
+         "sphere), found '\xC3\xA9'"},
+        // not numbers, not finite
+        {"a word for a number", SphereWith("    radius = one\n"),
+         "4:14: error: expected a number for 'radius', found 'one'"},
+        {"nothing for a number", "viewport_size = \n",
+         "2:1: error: expected a number for 'viewport_size', found end of file"},
+        {"nan", SphereWith("    radius = nan\n"),
+         "4:14: error: 'nan' is not a finite number; 'radius' takes a decimal number such as 1.5"},
+        {"inf", "viewport_size = 1 x 1\nprojection_plane_d = inf\n",
+         "2:22: error: 'inf' is not a finite number; 'projection_plane_d' takes a decimal number "
+         "such as 1.5"},
+        {"-Infinity", SphereWith("    center = (-Infinity, 0, 0)\n"),
+         "4:15: error: '-Infinity' is not a finite number; 'center' takes a decimal number such "
+         "as 1.5"},
+        {"hexadecimal", SphereWith("    radius = 0x1p3\n"),
+         "4:14: error: '0x1p3' is hexadecimal; numbers here are decimal, such as 1.5 or 3e-8"},
+        {"two points", SphereWith("    radius = 1.2.3\n"),
+         "4:14: error: '1.2.3' is not a number; numbers are decimal, such as -1.5, .5 or 3e-8"},
+        {"exponent without digits", SphereWith("    radius = 1e\n"),
+         "4:14: error: '1e' is not a number; numbers are decimal, such as -1.5, .5 or 3e-8"},
+        {"a sign alone", SphereWith("    center = (-, 0, 0)\n"),
+         "4:15: error: expected a number for 'center', found '-'"},
+        {"overflows a double", SphereWith("    radius = 1e309\n"),
+         "4:14: error: '1e309' is out of range: a number must be 0 or of magnitude 1e-30 to 1e30"},
+        {"underflows a double", SphereWith("    center = (1e-400, 0, 0)\n"),
+         "4:15: error: '1e-400' is out of range: a number must be 0 or of magnitude 1e-30 to "
+         "1e30"},
+        {"above 1e30", SphereWith("    center = (0, -1.000001e30, 0)\n"),
+         "4:18: error: '-1.000001e30' is out of range: a number must be 0 or of magnitude 1e-30 "
+         "to 1e30"},
+        {"below 1e-30", SphereWith("    radius = 9.99999e-31\n"),
+         "4:14: error: '9.99999e-31' is out of range: a number must be 0 or of magnitude 1e-30 to "
+         "1e30"},
+        // values that must be > 0
+        {"radius 0", SphereWith("    radius = 0\n"),
+         "4:14: error: the radius must be > 0, found '0'"},
+        {"radius negative", SphereWith("    radius = -1\n"),
+         "4:14: error: the radius must be > 0, found '-1'"},
+        {"radius -0", SphereWith("    radius = -0.0\n"),
+         "4:14: error: the radius must be > 0, found '-0.0'"},
+        {"viewport width 0", "viewport_size = 0 x 1\n",
+         "1:17: error: the viewport width must be > 0, found '0'"},
+        {"viewport height negative", "viewport_size = 1x-2\n",
+         "1:19: error: the viewport height must be > 0, found '-2'"},
+        {"viewport without x", "viewport_size = 1 * 1\n",
+         "1:19: error: expected 'x' between the viewport's width and height, found '*'"},
+        {"d 0", "viewport_size = 1 x 1\nprojection_plane_d = 0\n",
+         "2:22: error: d must be > 0, found '0'"},
+        {"d negative", "viewport_size = 1 x 1\nprojection_plane_d = -.5\n",
+         "2:22: error: d must be > 0, found '-.5'"},
+        // color components
+        {"fractional component", SphereWith("    color = (255, 0.5, 0)\n"),
+         "4:19: error: a component of 'color' is an integer 0..255 written with digits only, "
+         "found '0.5'"},
+        {"exponent in a component", SphereWith("    color = (1e2, 0, 0)\n"),
+         "4:14: error: a component of 'color' is an integer 0..255 written with digits only, "
+         "found '1e2'"},
+        {"signed component", SphereWith("    color = (+5, 0, 0)\n"),
+         "4:14: error: a component of 'color' is an integer 0..255 written with digits only, "
+         "found '+5'"},
+        {"negative component", SphereWith("    color = (0, 0, -1)\n"),
+         "4:20: error: a component of 'color' is an integer 0..255; '-1' is negative"},
+        {"component over 255", std::string(kHeader) + "background_color = (256, 0, 0)\n",
+         "3:21: error: a component of 'background_color' is an integer 0..255; '256' is over 255"},
+        {"huge component",
+         std::string(kHeader) + "background_color = (0, 99999999999999999999, 0)\n",
+         "3:24: error: a component of 'background_color' is an integer 0..255; "
+         "'99999999999999999999' is over 255"},
+        {"a word for a component", SphereWith("    color = (red, 0, 0)\n"),
+         "4:14: error: a component of 'color' is an integer 0..255 written with digits only, "
+         "found 'red'"},
+        // CRLF line ends count lines the same, and columns in bytes
+        {"CRLF", "viewport_size = 1 x 1\r\nprojection_plane_d = 1\r\n\tfoo = 1\r\n",
+         "3:2: error: unknown key 'foo'"},
+    };
+    for (const Bad& bad : cases) {
+        CAPTURE(bad.what);
+        CHECK(MessageOf(bad.text) == "t.scene:" + bad.message);
+    }
+}
+
+TEST_CASE("scene file: errors without a position") {
+    CHECK(MessageOf("") ==
+          "t.scene: error: the file is empty; a scene needs at least viewport_size and "
+          "projection_plane_d");
+    CHECK(MessageOf(std::string(kHeader) + std::string("# a\0b\n", 6)) ==
+          "t.scene: error: the file holds a NUL byte at line 3, byte 4 of the line; a scene is "
+          "text");
+    CHECK(MessageOf(std::string("viewport_size = 1 x 1 # \xff\n", 25)) ==
+          "t.scene: error: the file is not valid UTF-8 at line 1, byte 25 of the line");
+    // An overlong encoding of '/', a lone continuation byte, a truncated sequence,
+    // a UTF-16 surrogate and a code point above U+10FFFF.
+    for (const char* bytes : {"\xC0\xAF", "\x80", "\xE4\xB8", "\xED\xA0\x80", "\xF4\x90\x80\x80"}) {
+        CAPTURE(bytes);
+        CHECK(MessageOf(std::string("# ") + bytes + "\n") ==
+              "t.scene: error: the file is not valid UTF-8 at line 1, byte 3 of the line");
+    }
+    CHECK(MessageOf(std::string(kMaxSceneFileBytes + 1, ' ')) ==
+          "t.scene: error: the file is larger than 1 MiB (1048577 bytes); a scene file holds at "
+          "most 1048576 bytes");
+}
+
+TEST_CASE("scene file: at most kMaxSpheres spheres") {
+    std::string text = kHeader;
+    for (std::size_t i = 0; i < kMaxSpheres; ++i)
+        text += "sphere{center=(0,0," + std::to_string(i + 2) + ")radius=1 color=(1,2,3)}\n";
+    CHECK(ParseScene(text, "t.scene").spheres.size() == kMaxSpheres);
+    text += "sphere{center=(0,0,1)radius=1 color=(1,2,3)}\n";
+    CHECK(MessageOf(text) == "t.scene:" + std::to_string(kMaxSpheres + 3) +
+                                 ":1: error: too many spheres: a scene holds at most 10000");
+}
+
+TEST_CASE("scene file: good input") {
+    SUBCASE("the book's Figure 2-10 text is the built-in scene") {
+        const Scene scene =
+            LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
+        CHECK(SameScene(scene, Figure2_10Scene()));
+    }
+    SUBCASE("every number form, read to the nearest double") {
+        const Scene scene = ParseScene("viewport_size = +2E6 x .5\nprojection_plane_d = 3.\n"
+                                       "sphere { center = (-1.5, 3e-8, 0.1) radius = 1e30 "
+                                       "color = (0, 007, 255) }\n"
+                                       "sphere { center = (-0, 1E+3, 0.30000000000000004) "
+                                       "radius = 1e-30 color = (000, 1, 2) }\n",
+                                       "t.scene");
+        CHECK(scene.Vw == 2e6);
+        CHECK(scene.Vh == 0.5);
+        CHECK(scene.d == 3.0);
+        REQUIRE(scene.spheres.size() == 2);
+        CHECK(scene.spheres[0].center == glm::dvec3(-1.5, 3e-8, 0.1));
+        CHECK(scene.spheres[0].radius == 1e30);
+        CHECK(scene.spheres[0].color == Color{0, 7, 255});
+        CHECK(scene.spheres[1].center == glm::dvec3(0, 1000, 0.30000000000000004));
+        CHECK(std::signbit(scene.spheres[1].center.x));
+        CHECK(scene.spheres[1].radius == 1e-30);
+        CHECK(scene.spheres[1].color == Color{0, 1, 2});
+        // More digits than a double holds: rounded to the nearest double.
+        CHECK(
+            ParseScene("viewport_size=1x1 projection_plane_d=0.1000000000000000055511151231257827",
+                       "t.scene")
+                .d == 0.1);
+    }
+    SUBCASE("1x1 equals 1 x 1; whitespace and comments are free between tokens") {
+        const Scene tight = ParseScene("viewport_size=2x3 projection_plane_d=1", "t.scene");
+        const Scene loose = ParseScene("# a scene\n\tviewport_size # width x height\n=\n 2\n x # "
+                                       "中文\n3\nprojection_plane_d=1 # the end",
+                                       "t.scene");
+        CHECK(tight.Vw == 2);
+        CHECK(tight.Vh == 3);
+        CHECK(SameScene(tight, loose));
+        CHECK(SameScene(tight, ParseScene("viewport_size = 2 x3 projection_plane_d = 1", "t")));
+        CHECK(SameScene(tight, ParseScene("viewport_size = 2x 3 projection_plane_d = 1", "t")));
+    }
+    SUBCASE("CRLF line ends and a byte-order mark") {
+        std::ifstream in(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
+        std::string crlf = "\xEF\xBB\xBF", line;
+        while (std::getline(in, line))
+            crlf += line + "\r\n";
+        CHECK(SameScene(ParseScene(crlf, "t.scene"), Figure2_10Scene()));
+    }
+    SUBCASE("fields in any order; keys in any order") {
+        const Scene scene =
+            ParseScene("sphere { color = (1, 2, 3) radius = 2 center = (4, 5, 6) }\n"
+                       "projection_plane_d = 1 sphere { radius = 3 center = (0, 0, 9) color = "
+                       "(9, 8, 7) } viewport_size = 1 x 1",
+                       "t.scene");
+        REQUIRE(scene.spheres.size() == 2);
+        CHECK(SameSphere(scene.spheres[0], Sphere{{4, 5, 6}, 2, {1, 2, 3}}));
+        CHECK(SameSphere(scene.spheres[1], Sphere{{0, 0, 9}, 3, {9, 8, 7}}));
+    }
+    SUBCASE("zero spheres, and the optional background") {
+        const Scene empty = ParseScene(kHeader, "t.scene");
+        CHECK(empty.spheres.empty());
+        CHECK(empty.background_color == Color{255, 255, 255});
+        const Scene black =
+            ParseScene(std::string(kHeader) + "background_color = (0, 0, 0)", "t.scene");
+        CHECK(black.background_color == Color{0, 0, 0});
+    }
+}
+
+TEST_CASE("scene file: reading the file") {
+    const fs::path dir = FreshFolder("load");
+    SUBCASE("a missing file") {
+        const std::string path = (dir / "nope.scene").string();
+        CHECK_THROWS_WITH_AS(LoadSceneFile(path),
+                             (path + ": error: cannot open the scene file: No such file or "
+                                     "directory")
+                                 .c_str(),
+                             SceneError);
+    }
+    SUBCASE("a folder") {
+        CHECK_THROWS_WITH_AS(LoadSceneFile(dir.string()),
+                             (dir.string() + ": error: is a folder, not a scene file").c_str(),
+                             SceneError);
+    }
+    SUBCASE("a FIFO without a writer is refused, not waited on") {
+        const fs::path fifo = dir / "fifo.scene";
+        REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+        CHECK_THROWS_WITH_AS(
+            LoadSceneFile(fifo.string()),
+            (fifo.string() + ": error: is not a regular file, not a scene file").c_str(),
+            SceneError);
+    }
+    SUBCASE("an unreadable file: reading fails after the open succeeds") {
+        // /proc/self/mem opens, but reading address 0 fails, even for root.
+        CHECK_THROWS_WITH_AS(
+            LoadSceneFile("/proc/self/mem"),
+            "/proc/self/mem: error: cannot read the scene file: Input/output error", SceneError);
+    }
+    SUBCASE("a file over 1 MiB is refused after reading one byte past the limit") {
+        const fs::path big = dir / "big.scene";
+        WriteFile(big, std::string(3 * kMaxSceneFileBytes, '#'));
+        CHECK_THROWS_WITH_AS(LoadSceneFile(big.string()),
+                             (big.string() + ": error: the file is larger than 1 MiB (3145728 "
+                                             "bytes); a scene file holds at most 1048576 bytes")
+                                 .c_str(),
+                             SceneError);
+    }
+    SUBCASE("the file's name begins every message") {
+        const fs::path bad = dir / "bad.scene";
+        WriteFile(bad, "viewport_size = 1 x 1\nprojection_plane_d = 1\nsphere {\n");
+        CHECK_THROWS_WITH_AS(LoadSceneFile(bad.string()),
+                             (bad.string() + ":4:1: error: expected '}' to close the sphere "
+                                             "opened at 3:8, found end of file")
+                                 .c_str(),
+                             SceneError);
+    }
+}
+
+TEST_CASE("scene file: every shipped scene parses") {
+    int count = 0;
+    for (const char* folder : {"/chapter02_basic/scenes", "/chapter02_basic/scenes/extreme"}) {
+        const fs::path dir = fs::path(CGFS_SOURCE_DIR) / fs::path(folder).relative_path();
+        if (!fs::is_directory(dir))
+            continue;
+        for (const auto& entry : fs::directory_iterator(dir))
+            if (entry.path().extension() == ".scene") {
+                CAPTURE(entry.path().string());
+                CHECK_NOTHROW(LoadSceneFile(entry.path().string()));
+                ++count;
+            }
+    }
+    CHECK(count >= 1);
+}
