@@ -1,0 +1,307 @@
+// --probe X,Y: its numbers for known pixels, its option forms, and its choice
+// against TraceRay's.
+
+#include "app.h"
+#include "intersect_ray_sphere_stable.h"
+#include "probe.h"
+#include "trace_ray.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace cgfs;
+
+namespace {
+
+const Variant kDouble{Precision::double_, Quadratic::book};
+const Variant kFloat{Precision::float_, Quadratic::book};
+const Variant kLongDouble{Precision::long_double, Quadratic::book};
+
+// The probe's lines as name -> value; a sphere's lines as "sphere I: name".
+// Checks on the way that every value starts in one column.
+std::map<std::string, std::string> Parse(const std::string& text) {
+    std::map<std::string, std::string> values;
+    std::istringstream in(text);
+    std::string line, sphere;
+    std::size_t column = std::string::npos;
+    while (std::getline(in, line)) {
+        const std::size_t gap = line.find("  ", line.rfind("  ", 0) == 0 ? 2 : 0);
+        REQUIRE_MESSAGE(gap != std::string::npos, "no value on line '" << line << "'");
+        const std::size_t value_at = line.find_first_not_of(' ', gap);
+        if (column == std::string::npos)
+            column = value_at;
+        CHECK_MESSAGE(value_at == column, "misaligned: '" << line << "'");
+        std::string name = line.substr(0, gap);
+        const std::string value = line.substr(value_at);
+        if (name == "sphere") {
+            sphere = "sphere " + value + ": ";
+            continue;
+        }
+        if (name.rfind("  ", 0) == 0)
+            name = sphere + name.substr(2);
+        CHECK_MESSAGE(values.count(name) == 0, "twice: " << name);
+        values[name] = value;
+    }
+    return values;
+}
+
+std::string ProbeText(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {
+    std::ostringstream out;
+    PrintProbe(out, scene, Cw, Ch, x, y, variant);
+    return out.str();
+}
+
+// A window that must not open: --probe prints and exits.
+int NoWindow(const Scene&, const Options&, const Canvas&, double) {
+    FAIL("--probe opened the window");
+    return 99;
+}
+
+struct Run {
+    int status;
+    std::string out, err;
+};
+
+Run RunWith(const std::vector<std::string>& args) {
+    std::ostringstream out, err;
+    const int status = RunChapter02(args, out, err, NoWindow);
+    return {status, out.str(), err.str()};
+}
+
+} // namespace
+
+TEST_CASE("probe: the center pixel (0, 0) of Figure 2-10 at 600 x 600") {
+    auto v = Parse(ProbeText(Figure2_10Scene(), 600, 600, 0, 0, kDouble));
+    CHECK(v["variant"] == "double/book");
+    CHECK(v["C_x"] == "0");
+    CHECK(v["C_y"] == "0");
+    CHECK(v["S_x"] == "300"); // C_w/2 + C_x
+    CHECK(v["S_y"] == "299"); // C_h/2 - C_y - 1, the demo's form
+    CHECK(v["V_x = C_x * V_w / C_w"] == "0");
+    CHECK(v["V_y = C_y * V_h / C_h"] == "0");
+    CHECK(v["V_z = d"] == "1");
+    CHECK(v["D = V - O"] == "(0, 0, 1)");
+    CHECK(v["t_min"] == "1");
+    CHECK(v["t_max"] == "inf");
+    // The red sphere's top, (0, 0, 3), lies exactly on this ray: a tangent, disc = 0.
+    CHECK(v["sphere 0: CO = O - C"] == "(0, 1, -3)");
+    CHECK(v["sphere 0: a = <D, D>"] == "1");
+    CHECK(v["sphere 0: b = 2<CO, D>"] == "-6");
+    CHECK(v["sphere 0: c = <CO, CO> - r^2"] == "9");
+    CHECK(v["sphere 0: discriminant = b^2 - 4ac"] == "0");
+    CHECK(v["sphere 0: t1"] == "3");
+    CHECK(v["sphere 0: t2"] == "3");
+    CHECK(v["sphere 0: t1 in [t_min, t_max]"] == "yes");
+    // Blue and green: b = -8, c = 19, disc = 64 - 76; Listing 2-5 returns inf, inf,
+    // which [1, inf] does hold, but inf < closest_t never does.
+    for (const char* s : {"sphere 1: ", "sphere 2: "}) {
+        CHECK(v[std::string(s) + "b = 2<CO, D>"] == "-8");
+        CHECK(v[std::string(s) + "c = <CO, CO> - r^2"] == "19");
+        CHECK(v[std::string(s) + "discriminant = b^2 - 4ac"] == "-12");
+        CHECK(v[std::string(s) + "t1"] == "inf");
+        CHECK(v[std::string(s) + "t2"] == "inf");
+    }
+    CHECK(v["sphere 1: CO = O - C"] == "(-2, 0, -4)");
+    CHECK(v["sphere 2: CO = O - C"] == "(2, 0, -4)");
+    CHECK(v["closest_sphere"] == "0");
+    CHECK(v["closest_t"] == "3");
+    CHECK(v["color"] == "(255, 0, 0)");
+}
+
+TEST_CASE("probe: pixel (0, -150) of Figure 2-10 at 600 x 600") {
+    auto v = Parse(ProbeText(Figure2_10Scene(), 600, 600, 0, -150, kDouble));
+    CHECK(v["S_x"] == "300");
+    CHECK(v["S_y"] == "449");
+    CHECK(v["V_y = C_y * V_h / C_h"] == "-0.25");
+    CHECK(v["D = V - O"] == "(0, -0.25, 1)");
+    CHECK(v["sphere 0: center C"] == "(0, -1, 3)");
+    CHECK(v["sphere 0: radius r"] == "1");
+    CHECK(v["sphere 0: a = <D, D>"] == "1.0625"); // 1/16 + 1
+    CHECK(v["sphere 0: b = 2<CO, D>"] == "-6.5"); // 2 (-0.25 - 3)
+    CHECK(v["sphere 0: c = <CO, CO> - r^2"] == "9");
+    CHECK(v["sphere 0: discriminant = b^2 - 4ac"] == "4"); // 42.25 - 38.25
+    CHECK(v["sphere 0: t1"] == "4");                       // (6.5 + 2) / 2.125
+    // (6.5 - 2) / 2.125 = 36/17, printed so that it reads back to the same double.
+    const double t2 = std::strtod(v["sphere 0: t2"].c_str(), nullptr);
+    CHECK(t2 == 4.5 / 2.125);
+    CHECK(v["sphere 0: t2"] == "2.1176470588235294");
+    CHECK(v["sphere 0: t2 in [t_min, t_max]"] == "yes");
+    CHECK(v["sphere 1: discriminant = b^2 - 4ac"] == "-16.75"); // 64 - 4.25 * 19
+    CHECK(v["closest_sphere"] == "0");
+    CHECK(v["closest_t"] == v["sphere 0: t2"]); // the nearer root of the two
+    CHECK(v["color"] == "(255, 0, 0)");
+}
+
+TEST_CASE("probe: the background, and roots that Table 2-1 excludes") {
+    SUBCASE("a corner pixel misses everything") {
+        auto v = Parse(ProbeText(Figure2_10Scene(), 600, 600, -300, 299, kDouble));
+        CHECK(v["S_x"] == "0");
+        CHECK(v["S_y"] == "0");
+        CHECK(v["closest_sphere"] == "NULL (background)");
+        CHECK(v["closest_t"] == "inf");
+        CHECK(v["color"] == "(255, 255, 255)");
+    }
+    SUBCASE("a sphere around the projection plane: t2 = 0 is out, t1 = 2 is in") {
+        Scene s;
+        s.spheres = {{{0, 0, 1}, 1, {9, 8, 7}}};
+        auto v = Parse(ProbeText(s, 1, 1, 0, 0, kDouble));
+        CHECK(v["sphere 0: t1"] == "2");
+        CHECK(v["sphere 0: t1 in [t_min, t_max]"] == "yes");
+        CHECK(v["sphere 0: t2"] == "0");
+        CHECK(v["sphere 0: t2 in [t_min, t_max]"] == "no");
+        CHECK(v["closest_t"] == "2");
+        CHECK(v["color"] == "(9, 8, 7)");
+    }
+}
+
+TEST_CASE("probe: variants print their own arithmetic") {
+    const Scene scene = Figure2_10Scene();
+    SUBCASE("float: nine digits, the float quotient") {
+        auto v = Parse(ProbeText(scene, 600, 600, 0, -150, kFloat));
+        CHECK(v["variant"] == "float/book");
+        CHECK(v["sphere 0: a = <D, D>"] == "1.0625");
+        CHECK(std::strtof(v["sphere 0: t2"].c_str(), nullptr) == 4.5f / 2.125f);
+        CHECK(v["sphere 0: t2"] == "2.11764717");
+        CHECK(v["closest_t"] == "2.11764717");
+    }
+    SUBCASE("long double: 21 digits, the long double quotient") {
+        auto v = Parse(ProbeText(scene, 600, 600, 0, -150, kLongDouble));
+        CHECK(v["variant"] == "long-double/book");
+        CHECK(std::strtold(v["sphere 0: t2"].c_str(), nullptr) == 4.5L / 2.125L);
+        CHECK(v["sphere 0: t2"].size() > std::string("2.1176470588235294").size());
+    }
+    SUBCASE("stable: its discriminant 4a(r^2 - <l, l>) and its roots q/a, c/q") {
+        const Variant stable{Precision::double_, Quadratic::stable};
+        auto v = Parse(ProbeText(scene, 600, 600, 0, -150, stable));
+        CHECK(v["variant"] == "double/stable");
+        CHECK(v.count("sphere 0: discriminant = b^2 - 4ac") == 0);
+        // l = CO + (-b / 2a) D = (0, 1 - 6.5/4.25 * 0.25, -3 + 6.5/4.25): <l, l> = 9 - 42.25/4.25.
+        const double disc =
+            std::strtod(v["sphere 0: discriminant = 4a(r^2 - <l, l>)"].c_str(), nullptr);
+        CHECK(disc == doctest::Approx(4.0).epsilon(1e-15));
+        const auto [t1, t2] = IntersectRaySphereStable(Vec3<double>(0, 0, 0),
+                                                       Vec3<double>(0, -0.25, 1), scene.spheres[0]);
+        CHECK(std::strtod(v["sphere 0: t1"].c_str(), nullptr) == t1);
+        CHECK(std::strtod(v["sphere 0: t2"].c_str(), nullptr) == t2);
+        CHECK(t2 == doctest::Approx(36.0 / 17).epsilon(1e-15));
+        CHECK(v["closest_sphere"] == "0");
+    }
+}
+
+TEST_CASE("probe: odd canvas sizes and pixels off the canvas") {
+    SUBCASE("5 x 3: C_x in [-2, 2], C_y in [-1, 1]; S_y = ceil(C_h/2) - 1 - C_y") {
+        auto v = Parse(ProbeText(Figure2_10Scene(), 5, 3, 2, -1, kDouble));
+        CHECK(v["S_x"] == "4");
+        CHECK(v["S_y"] == "2");
+        CHECK(v["V_x = C_x * V_w / C_w"] == "0.40000000000000002"); // 2/5 to nearest
+        CHECK(v["V_y = C_y * V_h / C_h"] == "-0.33333333333333331");
+    }
+    SUBCASE("off the canvas: UsageError naming the ranges, nothing printed") {
+        for (auto [x, y] : std::vector<std::pair<int, int>>{{3, 0}, {-3, 0}, {0, 2}, {0, -2}}) {
+            std::ostringstream out;
+            CHECK_THROWS_AS(PrintProbe(out, Figure2_10Scene(), 5, 3, x, y, kDouble), UsageError);
+            CHECK_THROWS_AS(Probe(Figure2_10Scene(), 5, 3, x, y, kDouble), UsageError);
+            CHECK(out.str().empty());
+        }
+        std::ostringstream out;
+        CHECK_THROWS_WITH(PrintProbe(out, Figure2_10Scene(), 5, 3, 3, 0, kDouble),
+                          "--probe 3,0: not on the 5x3 canvas, where C_x runs -2..2 and C_y -1..1");
+    }
+}
+
+TEST_CASE("probe: the command line, --probe X,Y, --probe=X,Y, --probe -3,-4") {
+    const std::string expected = ProbeText(Figure2_10Scene(), 600, 600, 0, -150, kDouble);
+    for (const auto& args :
+         std::vector<std::vector<std::string>>{{"--probe", "0,-150"}, {"--probe=0,-150"}}) {
+        const Run run = RunWith(args);
+        CHECK(run.status == 0);
+        CHECK(run.err.empty());
+        CHECK(run.out == expected);
+    }
+    SUBCASE("a value that starts with '-' is still the value") {
+        const Run run = RunWith({"--probe", "-3,-4"});
+        CHECK(run.status == 0);
+        auto v = Parse(run.out);
+        CHECK(v["C_x"] == "-3");
+        CHECK(v["C_y"] == "-4");
+        CHECK(v["S_x"] == "297");
+        CHECK(v["S_y"] == "303");
+        CHECK(std::strtod(v["V_x = C_x * V_w / C_w"].c_str(), nullptr) == -3.0 / 600);
+    }
+    SUBCASE("with --size and a variant") {
+        const Run run = RunWith({"--size", "5x3", "--precision", "float", "--probe=2,-1"});
+        CHECK(run.status == 0);
+        CHECK(run.out == ProbeText(Figure2_10Scene(), 5, 3, 2, -1, kFloat));
+        CHECK(Parse(run.out)["V_x = C_x * V_w / C_w"] == "0.400000006"); // 2/5 in float
+    }
+    SUBCASE("off the canvas: exit 2, one message, no output") {
+        const Run run = RunWith({"--size", "5x3", "--probe", "0,2"});
+        CHECK(run.status == 2);
+        CHECK(run.out.empty());
+        CHECK(run.err ==
+              "chapter02_basic: error: --probe 0,2: not on the 5x3 canvas, where C_x runs -2..2 "
+              "and C_y -1..1\n");
+    }
+}
+
+TEST_CASE("probe: the chosen sphere is TraceRay's, pixel for pixel") {
+    // Distinct colors, so that the color names the sphere: Figure 2-10 plus a sphere
+    // crossing the projection plane, one behind the camera, and a duplicate at equal t.
+    Scene scene = Figure2_10Scene();
+    scene.background_color = {1, 2, 3};
+    scene.spheres.push_back({{0.3, 0.3, 1.2}, 0.5, {10, 20, 30}});
+    scene.spheres.push_back({{0, 0, -3}, 2, {40, 50, 60}});
+    scene.spheres.push_back({{2, 0, 4}, 1, {70, 80, 90}}); // blue's twin: blue keeps it
+    const int Cw = 61, Ch = 47;
+    auto check_all = [&]<typename T, auto Intersect>(const Variant& variant) {
+        int hits = 0;
+        for (int x = -Cw / 2; x < (Cw + 1) / 2; ++x)
+            for (int y = -Ch / 2; y < (Ch + 1) / 2; ++y) {
+                const Color traced = TraceRay<T, Intersect>(
+                    Vec3<T>(0, 0, 0), CanvasToViewport<T>(x, y, Cw, Ch, scene), T(1),
+                    std::numeric_limits<T>::infinity(), scene);
+                const ProbeResult r = Probe(scene, Cw, Ch, x, y, variant);
+                CHECK(r.Cx == x);
+                CHECK(r.Cy == y);
+                CHECK(r.color == traced);
+                if (r.sphere >= 0) {
+                    ++hits;
+                    CHECK(scene.spheres[static_cast<std::size_t>(r.sphere)].color == traced);
+                    CHECK(r.t >= 1);
+                } else {
+                    CHECK(traced == scene.background_color);
+                }
+            }
+        CHECK(hits > Cw * Ch / 10);
+    };
+    check_all.operator()<double, IntersectRaySphere<double>>(kDouble);
+    check_all.operator()<float, IntersectRaySphere<float>>(kFloat);
+    check_all.operator()<long double, IntersectRaySphere<long double>>(kLongDouble);
+    check_all.operator()<double, IntersectRaySphereStable<double>>(
+        Variant{Precision::double_, Quadratic::stable});
+    check_all.operator()<float, IntersectRaySphereStable<float>>(
+        Variant{Precision::float_, Quadratic::stable});
+    check_all.operator()<long double, IntersectRaySphereStable<long double>>(
+        Variant{Precision::long_double, Quadratic::stable});
+}
+
+TEST_CASE("probe: the summary the window's title shows") {
+    const Scene scene = Figure2_10Scene();
+    const ProbeResult r = Probe(scene, 600, 600, 0, -150, kDouble);
+    CHECK(r.sphere == 0);
+    CHECK(r.t == static_cast<long double>(4.5 / 2.125));
+    CHECK(r.color == Color{255, 0, 0});
+    CHECK(ProbeSummary(r, kDouble) == "C = (0, -150): sphere 0, t = 2.1176470588235294");
+    CHECK(ProbeSummary(Probe(scene, 600, 600, 0, -150, kFloat), kFloat) ==
+          "C = (0, -150): sphere 0, t = 2.11764717");
+    const ProbeResult corner = Probe(scene, 600, 600, -300, 299, kDouble);
+    CHECK(corner.sphere == -1);
+    CHECK(corner.color == Color{255, 255, 255});
+    CHECK(ProbeSummary(corner, kDouble) == "C = (-300, 299): background");
+}
