@@ -8,9 +8,10 @@ namespace {
 
 // One side of --size: digits only, 1..kMaxCanvasSide.
 int ParseSide(const std::string& text, const std::string& whole) {
-    if (text.empty() || text.size() > 5 || text.find_first_not_of("0123456789") != std::string::npos)
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
         throw UsageError("--size '" + whole + "': expected WxH, two whole numbers such as 600x600");
-    const int side = std::stoi(text);
+    // More than five digits is out of range however many there are; stoi would overflow.
+    const int side = text.size() > 5 ? kMaxCanvasSide + 1 : std::stoi(text);
     if (side < 1 || side > kMaxCanvasSide)
         throw UsageError("--size '" + whole + "': each side must be 1.." +
                          std::to_string(kMaxCanvasSide));
@@ -33,7 +34,8 @@ void ParseOutput(const std::string& path, Options& options) {
 
 // X,Y: two whole numbers, each with an optional sign.
 std::pair<int, int> ParseProbe(const std::string& text) {
-    const std::string what = "--probe '" + text + "': expected X,Y, canvas coordinates such as 0,-150";
+    const std::string what =
+        "--probe '" + text + "': expected X,Y, canvas coordinates such as 0,-150";
     const std::size_t comma = text.find(',');
     if (comma == std::string::npos)
         throw UsageError(what);
@@ -91,8 +93,8 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
             throw UsageError("unknown option '" + arg + "'");
         } else if (options.scene_path) {
-            throw UsageError("more than one scene file: '" + *options.scene_path + "' and '" +
-                             arg + "'");
+            throw UsageError("more than one scene file: '" + *options.scene_path + "' and '" + arg +
+                             "'");
         } else {
             options.scene_path = arg;
         }

@@ -1,0 +1,298 @@
+// The program in-process: usage errors, scene errors and write failures give
+// their message and status and leave no file; a scene file renders as it parses.
+
+#include "app.h"
+#include "image_file.h"
+#include "render.h"
+#include "scene_file.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/resource.h>
+#include <unistd.h>
+
+using namespace cgfs;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+    int status;
+    std::string out, err;
+    bool window_shown;
+    std::optional<Canvas> window_canvas;
+};
+
+Run RunWith(const std::vector<std::string>& args) {
+    std::ostringstream out, err;
+    Run run{0, "", "", false, std::nullopt};
+    run.status = RunChapter02(args, out, err,
+                              [&](const Scene&, const Options&, const Canvas& canvas, double) {
+                                  run.window_shown = true;
+                                  run.window_canvas = canvas;
+                                  return 0;
+                              });
+    run.out = out.str();
+    run.err = err.str();
+    return run;
+}
+
+fs::path FreshFolder(const char* name) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("cgfs-cli-test-" + std::to_string(::getpid())) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<std::string> Listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+void WriteFile(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+const std::string kTry = "Try 'chapter02_basic --help'.\n";
+
+const char* const kScene = "viewport_size = 2 x 1\nprojection_plane_d = 1\n"
+                           "background_color = (10, 20, 30)\n"
+                           "sphere { center = (1, 0, 3) radius = 1 color = (200, 100, 0) }\n"
+                           "sphere { center = (-1.5, 0.25, 5) radius = 2 color = (0, 90, 250) }\n";
+
+// Lowers the file-size limit, so that a write fails part way with EFBIG.
+class FileSizeLimit {
+  public:
+    explicit FileSizeLimit(rlim_t bytes) {
+        ::getrlimit(RLIMIT_FSIZE, &saved_);
+        previous_ = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit lower = saved_;
+        lower.rlim_cur = bytes;
+        ::setrlimit(RLIMIT_FSIZE, &lower);
+    }
+    ~FileSizeLimit() {
+        ::setrlimit(RLIMIT_FSIZE, &saved_);
+        std::signal(SIGXFSZ, previous_);
+    }
+    FileSizeLimit(const FileSizeLimit&) = delete;
+    FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+  private:
+    rlimit saved_{};
+    void (*previous_)(int) = nullptr;
+};
+
+} // namespace
+
+TEST_CASE("command line: usage errors exit 2 and write nothing") {
+    const fs::path dir = FreshFolder("usage");
+    const std::string out = (dir / "out.png").string();
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"--size", "0x600", "-o", out}, "--size '0x600': each side must be 1..16384"},
+        {{"--size", "600x0", "-o", out}, "--size '600x0': each side must be 1..16384"},
+        {{"--size", "-5x5", "-o", out},
+         "--size '-5x5': expected WxH, two whole numbers such as 600x600"},
+        {{"--size=600x-1", "-o", out},
+         "--size '600x-1': expected WxH, two whole numbers such as 600x600"},
+        {{"--size", "600", "-o", out},
+         "--size '600': expected WxH, two whole numbers such as 600x600"},
+        {{"--size", "600*600", "-o", out},
+         "--size '600*600': expected WxH, two whole numbers such as 600x600"},
+        {{"--size", "6.5x600", "-o", out},
+         "--size '6.5x600': expected WxH, two whole numbers such as 600x600"},
+        {{"--size", " 600x600", "-o", out},
+         "--size ' 600x600': expected WxH, two whole numbers such as 600x600"},
+        {{"--size", "16385x1", "-o", out}, "--size '16385x1': each side must be 1..16384"},
+        {{"--size", "1x99999999999", "-o", out},
+         "--size '1x99999999999': each side must be 1..16384"},
+        {{"-o", (dir / "out.jpg").string()},
+         "-o '" + (dir / "out.jpg").string() + "': the file must end in .png or .ppm"},
+        {{"-o", (dir / "out").string()},
+         "-o '" + (dir / "out").string() + "': the file must end in .png or .ppm"},
+        {{"-o"}, "option '-o' needs a value"},
+        {{"--frobnicate", "-o", out}, "unknown option '--frobnicate'"},
+        {{"-x", "-o", out}, "unknown option '-x'"},
+        {{"--precision", "exact", "--quadratic", "stable", "-o", out},
+         "--quadratic does not apply to --precision exact, which uses no formula"},
+        {{"--quadratic", "book", "--precision", "exact", "-o", out},
+         "--quadratic does not apply to --precision exact, which uses no formula"},
+        {{"--precision", "quad", "-o", out},
+         "--precision 'quad': expected float, double, long-double or exact"},
+        {{"--probe", "1"}, "--probe '1': expected X,Y, canvas coordinates such as 0,-150"},
+        {{"--probe", "1,y"}, "--probe '1,y': expected X,Y, canvas coordinates such as 0,-150"},
+        {{"--probe=,2"}, "--probe ',2': expected X,Y, canvas coordinates such as 0,-150"},
+        {{"a.scene", "b.scene", "-o", out}, "more than one scene file: 'a.scene' and 'b.scene'"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.message);
+        const Run run = RunWith(c.args);
+        CHECK(run.status == 2);
+        CHECK(run.err == "chapter02_basic: error: " + c.message + "\n" + kTry);
+        CHECK(run.out.empty());
+        CHECK_FALSE(run.window_shown);
+        CHECK(Listing(dir).empty());
+    }
+}
+
+TEST_CASE("command line: scene errors exit 2 with the parser's message and write nothing") {
+    const fs::path dir = FreshFolder("scene-errors");
+    const std::string out = (dir / "out.png").string();
+    struct Case {
+        const char* name;
+        std::string text, message; // message after "PATH"
+    };
+    const std::vector<Case> cases = {
+        {"misspelt.scene", "viewport_size = 1 x 1\nprojection_plane_d = 1\nsphere {\n  radus = 1\n",
+         ":4:3: error: unknown sphere field 'radus'; did you mean 'radius'?"},
+        {"missing-key.scene", "viewport_size = 1 x 1\n",
+         ":2:1: error: missing required key 'projection_plane_d'"},
+        {"color.scene",
+         "viewport_size = 1 x 1\nprojection_plane_d = 1\nbackground_color = (1, 2.5, 3)\n",
+         ":3:24: error: a component of 'background_color' is an integer 0..255 written with "
+         "digits only, found '2.5'"},
+        {"empty.scene", "",
+         ": error: the file is empty; a scene needs at least viewport_size and "
+         "projection_plane_d"},
+        {"nul.scene", std::string("viewport_size\0", 14),
+         ": error: the file holds a NUL byte at line 1, byte 14 of the line; a scene is text"},
+        {"latin1.scene", "# caf\xE9\n",
+         ": error: the file is not valid UTF-8 at line 1, byte 6 "
+         "of the line"},
+        {"big.scene", std::string(kMaxSceneFileBytes + 10, '\n'),
+         ": error: the file is larger than 1 MiB (1048586 bytes); a scene file holds at most "
+         "1048576 bytes"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        const fs::path scene = dir / c.name;
+        WriteFile(scene, c.text);
+        const Run run = RunWith({scene.string(), "-o", out});
+        CHECK(run.status == 2);
+        CHECK(run.err == scene.string() + c.message + "\n");
+        CHECK_FALSE(run.window_shown);
+        fs::remove(scene);
+        CHECK(Listing(dir).empty());
+    }
+    SUBCASE("a missing scene file") {
+        const std::string missing = (dir / "missing.scene").string();
+        const Run run = RunWith({missing, "-o", out});
+        CHECK(run.status == 2);
+        CHECK(run.err ==
+              missing + ": error: cannot open the scene file: No such file or directory\n");
+        CHECK(Listing(dir).empty());
+    }
+    SUBCASE("a folder given as the scene") {
+        const fs::path folder = dir / "folder.scene";
+        fs::create_directory(folder);
+        const Run run = RunWith({folder.string(), "-o", out});
+        CHECK(run.status == 2);
+        CHECK(run.err == folder.string() + ": error: is a folder, not a scene file\n");
+        CHECK(Listing(dir) == std::vector<std::string>{"folder.scene"});
+    }
+}
+
+TEST_CASE("command line: write failures exit 1 with the path and the system's reason") {
+    const fs::path dir = FreshFolder("write");
+    SUBCASE("a missing folder") {
+        const std::string out = (dir / "no" / "such" / "out.png").string();
+        const Run run = RunWith({"--size", "8x8", "-o", out});
+        CHECK(run.status == 1);
+        CHECK(run.err == "chapter02_basic: error: " + out + ": No such file or directory\n");
+        CHECK(Listing(dir).empty());
+    }
+    SUBCASE("a file used as a folder") {
+        WriteFile(dir / "file", "x");
+        const std::string out = (dir / "file" / "out.png").string();
+        const Run run = RunWith({"--size", "8x8", "-o", out});
+        CHECK(run.status == 1);
+        CHECK(run.err == "chapter02_basic: error: " + out + ": Not a directory\n");
+        CHECK(Listing(dir) == std::vector<std::string>{"file"});
+    }
+    SUBCASE("permission denied: sysfs lets no one, root included, create a file") {
+        const std::vector<std::string> before = Listing("/sys");
+        const Run run = RunWith({"--size", "8x8", "-o", "/sys/out.png"});
+        CHECK(run.status == 1);
+        // "Read-only file system" where /sys is mounted read-only.
+        const bool denied =
+            run.err == "chapter02_basic: error: /sys/out.png: Permission denied\n" ||
+            run.err == "chapter02_basic: error: /sys/out.png: Read-only file system\n";
+        CHECK_MESSAGE(denied, run.err);
+        CHECK(Listing("/sys") == before);
+    }
+    SUBCASE("the write fails part way: the half-written file is removed") {
+        // RLIMIT_FSIZE stands in for a full disk: write() fails after 4096 bytes.
+        const std::string out = (dir / "out.ppm").string();
+        Run run;
+        {
+            FileSizeLimit limit(4096);
+            run = RunWith({"--size", "64x64", "-o", out});
+        }
+        CHECK(run.status == 1);
+        CHECK(run.err == "chapter02_basic: error: " + out + ": File too large\n");
+        CHECK(Listing(dir).empty());
+    }
+}
+
+TEST_CASE("command line: a scene file renders as it parses") {
+    const fs::path dir = FreshFolder("render");
+    const fs::path scene = dir / "two.scene";
+    WriteFile(scene, kScene);
+    Canvas expected(64, 48);
+    Render(ParseScene(kScene, "two.scene"), expected);
+
+    SUBCASE("to a PNG file") {
+        const std::string out = (dir / "out.png").string();
+        const Run run = RunWith({scene.string(), "--size", "64x48", "-o", out});
+        CHECK(run.status == 0);
+        CHECK(run.err.empty());
+        CHECK_FALSE(run.window_shown);
+        CHECK(ReadPNG(out).Pixels() == expected.Pixels());
+        CHECK(Listing(dir) == std::vector<std::string>{"out.png", "two.scene"});
+        // Background and both spheres are in the picture, so the file was not ignored.
+        const auto& pixels = expected.Pixels();
+        for (Color c : {Color{10, 20, 30}, Color{200, 100, 0}, Color{0, 90, 250}})
+            CHECK(std::count(pixels.begin(), pixels.end(), c) > 0);
+    }
+    SUBCASE("to a PPM file") {
+        const std::string out = (dir / "out.ppm").string();
+        CHECK(RunWith({"-o", out, "--size=64x48", scene.string()}).status == 0);
+        std::ifstream in(out, std::ios::binary);
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        CHECK(bytes.str() == EncodeImage(ImageFormat::ppm, expected));
+    }
+    SUBCASE("in the window") {
+        const Run run = RunWith({scene.string(), "--size", "64x48"});
+        CHECK(run.status == 0);
+        REQUIRE(run.window_shown);
+        CHECK(run.window_canvas->Pixels() == expected.Pixels());
+        CHECK(Listing(dir) == std::vector<std::string>{"two.scene"});
+    }
+}
+
+TEST_CASE("command line: figure_2_10.scene renders like the built-in scene") {
+    const fs::path dir = FreshFolder("figure");
+    const std::string from_file = (dir / "file.png").string(),
+                      built_in = (dir / "built-in.png").string();
+    CHECK(RunWith({CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene", "-o", from_file})
+              .status == 0);
+    CHECK(RunWith({"-o", built_in}).status == 0);
+    const Canvas a = ReadPNG(from_file), b = ReadPNG(built_in);
+    CHECK(a.Cw() == 600);
+    CHECK(a.Ch() == 600);
+    CHECK(a.Pixels() == b.Pixels());
+    CHECK(a.Pixels() == ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png").Pixels());
+}
