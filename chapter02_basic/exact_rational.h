@@ -1,0 +1,50 @@
+#pragma once
+// TraceRay's decisions made in GMP rationals, with no rounding anywhere
+// (docs/exact.md, "The decision procedure").
+
+#include "scene.h"
+
+#include <gmpxx.h>
+
+#include <vector>
+
+namespace cgfs {
+
+// sign(p + u sqrt(A)) for A >= 0 and u in {-1, 0, 1}.
+int SignPlusSqrt(const mpq_class& p, int u, const mpq_class& A);
+
+// sign(p + u sqrt(A) + v sqrt(B)) for A, B >= 0 and u, v in {-1, 0, 1}.
+int SignPlusTwoSqrts(const mpq_class& p, int u, const mpq_class& A, int v, const mpq_class& B);
+
+// A root of a t^2 - 2 beta t + c = 0 as t = (beta + s sqrt(disc)) / a, disc = beta^2 - a c:
+// s = +1 is Listing 2-4's t1, s = -1 its t2 (beta = -b/2, disc = (b^2 - 4ac)/4).
+struct ExactRoot {
+    mpq_class a, beta, disc;
+    int s = 0;
+};
+
+// t rounded to the nearest long double (ties to even), for a root t >= 1.
+long double RoundToLongDouble(const ExactRoot& root);
+
+// The scene's numbers and the canvas's ray steps Vw / Cw, Vh / Ch as rationals.
+class ExactScene {
+  public:
+    // Throws std::invalid_argument for a non-finite value or d <= 0 (then a = 0 can happen).
+    ExactScene(const Scene& scene, int Cw, int Ch);
+
+    // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,
+    // and (when one is chosen) its nearest root with t >= t_min = 1.
+    int Trace(int x, int y, ExactRoot* nearest = nullptr) const;
+
+  private:
+    struct ExactSphere {
+        mpq_class cx, cy, cz, c; // C and c = <C, C> - r^2 (E11 with CO = -C)
+    };
+    mpq_class Vw_over_Cw_, Vh_over_Ch_, d_;
+    std::vector<ExactSphere> spheres_;
+};
+
+// Throws std::invalid_argument unless every number of the scene is finite and d > 0.
+void CheckExactScene(const Scene& scene);
+
+} // namespace cgfs

@@ -1,0 +1,46 @@
+#include "exact_render.h"
+
+#include "exact_rational.h"
+
+#include <limits>
+
+namespace cgfs {
+
+namespace {
+
+Color ColorOf(const Scene& scene, int sphere) {
+    return sphere < 0 ? scene.background_color
+                      : scene.spheres[static_cast<std::size_t>(sphere)].color;
+}
+
+} // namespace
+
+void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats) {
+    RenderExactUnfiltered(scene, canvas);
+    if (stats != nullptr) {
+        stats->pixels = static_cast<std::uint64_t>(canvas.Cw()) * canvas.Ch();
+        stats->pixels_settled_exactly = stats->pixels;
+    }
+}
+
+// Listing 2-2's loops and PutPixel, as in render.h.
+void RenderExactUnfiltered(const Scene& scene, Canvas& canvas) {
+    const int Cw = canvas.Cw(), Ch = canvas.Ch();
+    const ExactScene exact(scene, Cw, Ch);
+    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++)
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
+            canvas.PutPixel(x, y, ColorOf(scene, exact.Trace(x, y)));
+}
+
+ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y) {
+    const ExactScene exact(scene, Cw, Ch);
+    ExactRoot root;
+    ExactTrace trace;
+    trace.sphere = exact.Trace(x, y, &root);
+    trace.t =
+        trace.sphere < 0 ? std::numeric_limits<long double>::infinity() : RoundToLongDouble(root);
+    trace.color = ColorOf(scene, trace.sphere);
+    return trace;
+}
+
+} // namespace cgfs

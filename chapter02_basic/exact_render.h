@@ -1,0 +1,35 @@
+#pragma once
+// The exact image (docs/exact.md): Listing 2-2 and 2-4 with every decision
+// mathematically true for the scene's doubles and the exact rays of E1..E3.
+
+#include "canvas.h"
+#include "scene.h"
+
+#include <cstdint>
+
+namespace cgfs {
+
+// How often the floating-point filter could not decide a pixel.
+struct ExactStats {
+    std::uint64_t pixels = 0, pixels_settled_exactly = 0;
+};
+
+// The exact image: every decision true for the scene's doubles and the exact rays
+// D = (C_x Vw / Cw, C_y Vh / Ch, d) as rationals, O = 0, t in [1, inf). A filter
+// with a proven error bound decides most pixels; GMP rationals settle the rest.
+// Throws std::invalid_argument for a scene with a non-finite value or d <= 0.
+void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr);
+
+// The same decisions, every one made in GMP rationals, no filter (for the cross-check).
+void RenderExactUnfiltered(const Scene& scene, Canvas& canvas);
+
+// One pixel: the index of the sphere TraceRay would truly choose (-1: background),
+// its t rounded to the nearest long double (inf when none), and the color.
+struct ExactTrace {
+    int sphere = -1;
+    long double t = 0;
+    Color color;
+};
+ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y);
+
+} // namespace cgfs
