@@ -1,5 +1,6 @@
 // Scene files (docs/scenes.md): what parses, and the exact message for every bad input.
 
+#include "render.h"
 #include "scene_file.h"
 
 #include <doctest/doctest.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -390,4 +392,61 @@ TEST_CASE("scene file: every shipped scene parses") {
             }
     }
     CHECK(count >= 1);
+}
+
+namespace {
+
+Canvas RenderFile(const char* name, int size) {
+    Canvas canvas(size, size);
+    Render(LoadSceneFile(std::string(CGFS_SOURCE_DIR "/chapter02_basic/scenes/") + name), canvas);
+    return canvas;
+}
+
+long Count(const Canvas& canvas, Color color, int Sx_begin = 0, int Sx_end = -1) {
+    long n = 0;
+    for (int Sy = 0; Sy < canvas.Ch(); ++Sy)
+        for (int Sx = Sx_begin; Sx < (Sx_end < 0 ? canvas.Cw() : Sx_end); ++Sx)
+            n += canvas.At(Sx, Sy) == color;
+    return n;
+}
+
+const Color kRed{255, 0, 0}, kGreen{0, 255, 0}, kBlue{0, 0, 255}, kGray{128, 128, 128};
+
+} // namespace
+
+TEST_CASE("scene file: the shipped scenes show what their comments say") {
+    SUBCASE("only Vw / d sets the field of view: telephoto and telephoto_d are one picture") {
+        const Canvas a = RenderFile("telephoto.scene", 120),
+                     b = RenderFile("telephoto_d.scene", 120);
+        CHECK(a.Pixels() == b.Pixels());
+        CHECK(Count(a, kRed) > Count(RenderFile("figure_2_10.scene", 120), kRed));
+    }
+    SUBCASE(
+        "wide: 90 degrees shows the spheres smaller (the red one, cut by the frame at 53, whole)") {
+        CHECK(Count(RenderFile("wide.scene", 120), kRed) * 2 <
+              Count(RenderFile("figure_2_10.scene", 120), kRed));
+    }
+    SUBCASE("crossing: red shows through the cut on the left only; blue, before the plane, never") {
+        const Canvas c = RenderFile("crossing.scene", 120);
+        CHECK(Count(c, kRed, 0, 60) > 0);
+        CHECK(Count(c, kRed, 60, 120) == 0);
+        CHECK(Count(c, kGray, 60, 120) > 0);
+        CHECK(Count(c, kBlue) == 0);
+        // The ray through the red sphere's pixels does meet the gray one first, at t < 1.
+        const Scene scene = LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/crossing.scene");
+        const Vec3<double> O(0, 0, 0), D(-1.3 / 1.9, 0, 1); // towards the red center
+        const auto [t1, t2] = IntersectRaySphere(O, D, scene.spheres[0]);
+        CHECK(t2 < 1);
+        CHECK(t1 > 1);
+        CHECK(TraceRay(O, D, 1.0, std::numeric_limits<double>::infinity(), scene) == kRed);
+        CHECK(TraceRay(O, D, 0.0, std::numeric_limits<double>::infinity(), scene) == kGray);
+    }
+    SUBCASE("behind: the sphere at t < 0 is never drawn, though the equation meets it") {
+        const Canvas c = RenderFile("behind.scene", 120);
+        CHECK(Count(c, kRed) == 0);
+        CHECK(Count(c, kGreen) > 0);
+        const Scene scene = LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/behind.scene");
+        const double inf = std::numeric_limits<double>::infinity();
+        CHECK(TraceRay(Vec3<double>(0, 0, 0), Vec3<double>(0, 0, 1), -inf, inf, scene) == kRed);
+    }
 }
