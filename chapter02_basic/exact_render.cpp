@@ -1,5 +1,6 @@
 #include "exact_render.h"
 
+#include "exact_filter.h"
 #include "exact_rational.h"
 
 #include <limits>
@@ -15,12 +16,26 @@ Color ColorOf(const Scene& scene, int sphere) {
 
 } // namespace
 
+// Listing 2-2's loops and PutPixel, as in render.h; the filter first, GMP when it cannot decide.
 void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats) {
-    RenderExactUnfiltered(scene, canvas);
-    if (stats != nullptr) {
-        stats->pixels = static_cast<std::uint64_t>(canvas.Cw()) * canvas.Ch();
-        stats->pixels_settled_exactly = stats->pixels;
+    const int Cw = canvas.Cw(), Ch = canvas.Ch();
+    const ExactScene exact(scene, Cw, Ch);
+    const bool filtered = ExactFilter::Applies(scene, Cw, Ch);
+    const ExactFilter filter(scene, Cw, Ch);
+    std::uint64_t pixels = 0, settled_exactly = 0;
+    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++) {
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++) {
+            int sphere = filtered ? filter.Trace(x, y) : ExactFilter::kUndecided;
+            if (sphere == ExactFilter::kUndecided) {
+                sphere = exact.Trace(x, y);
+                ++settled_exactly;
+            }
+            ++pixels;
+            canvas.PutPixel(x, y, ColorOf(scene, sphere));
+        }
     }
+    if (stats != nullptr)
+        *stats = {pixels, settled_exactly};
 }
 
 // Listing 2-2's loops and PutPixel, as in render.h.

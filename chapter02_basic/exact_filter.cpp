@@ -1,0 +1,161 @@
+#include "exact_filter.h"
+
+#include <cfenv>
+#include <cfloat>
+#include <cmath>
+#include <limits>
+
+// The bound assumes IEEE binary64 rounded to nearest, one rounding per operation.
+static_assert(std::numeric_limits<double>::is_iec559);
+static_assert(FLT_EVAL_METHOD == 0, "double expressions must be evaluated in double");
+#if defined(__FAST_MATH__)
+#error "the exact image's filter needs IEEE arithmetic: build without -ffast-math"
+#endif
+
+namespace cgfs {
+
+namespace {
+
+constexpr double u = 0x1p-53; // unit roundoff of double, round to nearest
+
+// eps(k) = (k + 1) u bounds gamma_k = k u / (1 - k u) with room for rounding the bound.
+constexpr double eps(int k) {
+    return (k + 1) * u;
+}
+
+// Magnitudes the bound is proven for: 0 or [2^-100, 2^100] (docs/exact.md).
+bool InRange(double v) {
+    const double m = std::fabs(v);
+    return m == 0 || (m >= 0x1p-100 && m <= 0x1p100);
+}
+
+// The sign of v when |v - exact| <= error is certain to give the exact sign, else 0.
+int CertainSign(double v, double error) {
+    if (v > error)
+        return 1;
+    if (v < -error)
+        return -1;
+    return 0;
+}
+
+// The error budget K of comparing two bounded values (docs/exact.md, "Comparing roots").
+constexpr double K = 1 + 0x1p-40;
+
+} // namespace
+
+bool ExactFilter::Applies(const Scene& scene, int Cw, int Ch) {
+    if (std::fegetround() != FE_TONEAREST || Cw > (1 << 15) || Ch > (1 << 15))
+        return false;
+    if (!InRange(scene.Vw) || !InRange(scene.Vh) || !InRange(scene.d))
+        return false;
+    for (const Sphere& s : scene.spheres)
+        if (!InRange(s.center.x) || !InRange(s.center.y) || !InRange(s.center.z) ||
+            !InRange(s.radius))
+            return false;
+    return true;
+}
+
+ExactFilter::ExactFilter(const Scene& scene, int Cw, int Ch)
+    : Vw_(scene.Vw), Vh_(scene.Vh), d_(scene.d), Cw_(Cw), Ch_(Ch) {
+    for (const Sphere& s : scene.spheres) {
+        FilterSphere f;
+        f.cx = s.center.x;
+        f.cy = s.center.y;
+        f.cz = s.center.z;
+        f.abs_cx = std::fabs(f.cx);
+        f.abs_cy = std::fabs(f.cy);
+        f.abs_cz = std::fabs(f.cz);
+        f.r2 = s.radius * s.radius;
+        const double CC = (f.cx * f.cx + f.cy * f.cy) + f.cz * f.cz;
+        f.c = CC - f.r2;
+        f.abs_c = CC + f.r2;
+        spheres_.push_back(f);
+    }
+}
+
+int ExactFilter::Trace(int x, int y) const {
+    // E1..E3 as the book computes them, each within gamma_2 of the exact ray.
+    const double Dx = x * Vw_ / Cw_, Dy = y * Vh_ / Ch_, Dz = d_;
+    const double abs_Dx = std::fabs(Dx), abs_Dy = std::fabs(Dy), abs_Dz = std::fabs(Dz);
+    const double a = (Dx * Dx + Dy * Dy) + Dz * Dz; // k = 7; its own magnitude
+
+    // A sphere's nearest root t >= 1 as (beta + s sqrt(disc)) / a.
+    struct Candidate {
+        int sphere;
+        int s;
+        double beta, abs_beta;
+        double N, N_error; // N = beta + s sqrt(disc), computed when first compared
+        bool have_N;
+    };
+    struct Bounded {
+        double value, error; // |value - exact| <= error
+    };
+    auto disc_of = [&](const FilterSphere& f) -> Bounded {
+        // disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 12.
+        const double X = f.cy * Dz - f.cz * Dy, abs_X = f.abs_cy * abs_Dz + f.abs_cz * abs_Dy;
+        const double Y = f.cz * Dx - f.cx * Dz, abs_Y = f.abs_cz * abs_Dx + f.abs_cx * abs_Dz;
+        const double Z = f.cx * Dy - f.cy * Dx, abs_Z = f.abs_cx * abs_Dy + f.abs_cy * abs_Dx;
+        const double ar2 = a * f.r2;
+        const double cross2 = (X * X + Y * Y) + Z * Z;
+        const double abs_cross2 = (abs_X * abs_X + abs_Y * abs_Y) + abs_Z * abs_Z;
+        return {ar2 - cross2, eps(12) * (ar2 + abs_cross2)};
+    };
+    auto compute_N = [&](Candidate& cand) {
+        const Bounded disc = disc_of(spheres_[static_cast<std::size_t>(cand.sphere)]);
+        const double q = std::sqrt(std::fmax(disc.value, 0.0));
+        // |sqrt(disc~) - sqrt(disc)| <= min(error / sqrt(disc~), sqrt(error)).
+        const double sqrt_error = disc.value > disc.error ? disc.error / q : std::sqrt(disc.error);
+        cand.N = cand.beta + cand.s * q;
+        cand.N_error = (eps(5) * cand.abs_beta + sqrt_error) + 3 * u * (std::fabs(cand.beta) + q);
+        cand.have_N = true;
+    };
+
+    Candidate best{-1, 0, 0, 0, 0, 0, false};
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+        const FilterSphere& f = spheres_[i];
+        const double beta = (f.cx * Dx + f.cy * Dy) + f.cz * Dz; // k = 5
+        const double abs_beta = (f.abs_cx * abs_Dx + f.abs_cy * abs_Dy) + f.abs_cz * abs_Dz;
+        // f(1) = a - 2 beta + c, k = 9.
+        const int sf1 = CertainSign((a - 2 * beta) + f.c, eps(9) * ((a + 2 * abs_beta) + f.abs_c));
+        if (sf1 == 0)
+            return kUndecided;
+        int s = +1; // f(1) < 0: t2 < 1 < t1
+        if (sf1 > 0) {
+            // Both roots on one side of t = 1: beyond it when the vertex beta / a is, k = 8.
+            const int sbeta_a = CertainSign(beta - a, eps(8) * (abs_beta + a));
+            if (sbeta_a == 0)
+                return kUndecided;
+            if (sbeta_a < 0)
+                continue;
+            // disc = beta^2 - a c first (k = 13, cheap); Lagrange's form when that is too close.
+            int sdisc =
+                CertainSign(beta * beta - a * f.c, eps(13) * (abs_beta * abs_beta + a * f.abs_c));
+            if (sdisc == 0) {
+                const Bounded disc = disc_of(f);
+                sdisc = CertainSign(disc.value, disc.error);
+            }
+            if (sdisc == 0)
+                return kUndecided;
+            if (sdisc < 0)
+                continue;
+            s = -1;
+        }
+        Candidate cand{static_cast<int>(i), s, beta, abs_beta, 0, 0, false};
+        if (best.sphere >= 0) {
+            if (!best.have_N)
+                compute_N(best);
+            compute_N(cand);
+            // TraceRay's strict <: the later sphere must be certainly nearer.
+            const double difference = cand.N - best.N;
+            const double error = (cand.N_error + best.N_error) * K;
+            if (difference > error)
+                continue;
+            if (!(difference < -error))
+                return kUndecided;
+        }
+        best = cand;
+    }
+    return best.sphere;
+}
+
+} // namespace cgfs

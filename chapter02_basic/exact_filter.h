@@ -1,0 +1,35 @@
+#pragma once
+// The floating-point filter of the exact image: each of TraceRay's decisions
+// in double with a proven error bound, or "undecided" (docs/exact.md, "The filter").
+
+#include "scene.h"
+
+#include <vector>
+
+namespace cgfs {
+
+class ExactFilter {
+  public:
+    // The filter's bound holds only when this is true (magnitudes, canvas size,
+    // rounding mode); otherwise every pixel must be settled exactly.
+    static bool Applies(const Scene& scene, int Cw, int Ch);
+
+    ExactFilter(const Scene& scene, int Cw, int Ch);
+
+    static constexpr int kUndecided = -2;
+    // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,
+    // or kUndecided when some decision is too close to call in double.
+    int Trace(int x, int y) const;
+
+  private:
+    struct FilterSphere {
+        double cx, cy, cz, abs_cx, abs_cy, abs_cz;
+        double r2;       // r * r
+        double c, abs_c; // <C, C> - r^2 and <|C|, |C|> + r^2
+    };
+    double Vw_, Vh_, d_;
+    int Cw_, Ch_;
+    std::vector<FilterSphere> spheres_;
+};
+
+} // namespace cgfs

@@ -1,0 +1,335 @@
+// The exact image (docs/exact.md): hard cases with known answers, the filter
+// against the unfiltered GMP path on whole images, and how often the filter decides.
+
+#include "exact_filter.h"
+#include "exact_rational.h"
+#include "exact_render.h"
+#include "image_file.h"
+#include "render.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace cgfs;
+
+namespace {
+
+const Color kRed{255, 0, 0}, kBlue{0, 0, 255}, kGreen{0, 255, 0}, kGray{128, 128, 128};
+const long double kInf = std::numeric_limits<long double>::infinity();
+
+Scene With(std::vector<Sphere> spheres, double Vw = 1, double Vh = 1, double d = 1) {
+    Scene s;
+    s.Vw = Vw;
+    s.Vh = Vh;
+    s.d = d;
+    s.background_color = kGray;
+    s.spheres = std::move(spheres);
+    return s;
+}
+
+// b^2 - 4ac of E11..E13 in rationals, straight from the book's formulas, for
+// the exact ray of canvas pixel (x, y): an independent witness for the cases.
+mpq_class BookDiscriminant(const Scene& scene, int Cw, int Ch, int x, int y, const Sphere& sphere) {
+    const mpq_class D[3] = {mpq_class(x) * mpq_class(scene.Vw) / Cw,
+                            mpq_class(y) * mpq_class(scene.Vh) / Ch, mpq_class(scene.d)};
+    const mpq_class CO[3] = {-mpq_class(sphere.center.x), -mpq_class(sphere.center.y),
+                             -mpq_class(sphere.center.z)};
+    const mpq_class r(sphere.radius);
+    const mpq_class a = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
+    const mpq_class b = 2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]);
+    const mpq_class c = CO[0] * CO[0] + CO[1] * CO[1] + CO[2] * CO[2] - r * r;
+    return b * b - 4 * a * c;
+}
+
+// What the book's double arithmetic shows for one pixel.
+Color BookPixel(const Scene& scene, int Cw, int Ch, int x, int y) {
+    return TraceRay<double>(Vec3<double>(0, 0, 0), CanvasToViewport<double>(x, y, Cw, Ch, scene),
+                            1.0, std::numeric_limits<double>::infinity(), scene);
+}
+
+int CountDifferent(const Canvas& p, const Canvas& q) {
+    int n = 0;
+    for (std::size_t i = 0; i < p.Pixels().size(); ++i)
+        n += !(p.Pixels()[i] == q.Pixels()[i]);
+    return n;
+}
+
+// Filtered and unfiltered exact images of one scene, every pixel compared.
+void CheckFilteredEqualsUnfiltered(const Scene& scene, int Cw, int Ch,
+                                   ExactStats* stats = nullptr) {
+    Canvas filtered(Cw, Ch), unfiltered(Cw, Ch);
+    RenderExact(scene, filtered, stats);
+    RenderExactUnfiltered(scene, unfiltered);
+    CHECK(CountDifferent(filtered, unfiltered) == 0);
+}
+
+// The hard scenes of the cross-check, each stressing one decision.
+Scene Telephoto(double distance) { // a unit sphere filling a narrow viewport
+    const double V = 3 / distance;
+    return With({{{0, 0, distance}, 1, kRed}}, V, V, 1);
+}
+Scene TangentCircle() { // at 60 x 60, 20 pixels exactly tangent (5-12-13 and 7-24-25, 15-20-25)
+    return With({{{0, 0, 13}, 5, kRed}});
+}
+Scene CrossingPlane() { // at 64 x 64, pixels whose ray meets the sphere at exactly t = 1
+    return With({{{0, 0, 1}, 25.0 / 64, kRed}, {{0.25, 0.25, 1.5}, 0.5, kBlue}});
+}
+Scene Duplicates() { // the same sphere twice: every hit is a tie, the first must win
+    return With({{{0, 0, 4}, 1.5, kRed}, {{0, 0, 4}, 1.5, kBlue}, {{1, 1, 5}, 1, kGreen}});
+}
+Scene EqualDepth() { // two spheres meeting the ray at one point, and interpenetrating
+    return With({{{1, 0, 4}, 1, kRed}, {{4, 0, 7}, 5, kBlue}, {{-1, 0.5, 4}, 1, kGreen}}, 3, 3, 1);
+}
+Scene Inside() { // the camera inside a sphere, and on another's surface
+    return With({{{0, 0, 0}, 10, kRed}, {{0, -3, 0}, 3, kBlue}, {{0, 0, -5}, 1, kGreen}});
+}
+Scene Ground() { // a giant sphere as ground just under the camera, small spheres on it
+    const double R = 1e6;
+    return With({{{0, -R - 1, 0}, R, kGreen}, {{0, 0, 4}, 1, kRed}, {{2, -0.5, 6}, 0.5, kBlue}});
+}
+
+} // namespace
+
+TEST_CASE("exact: sign of p + u sqrt(A) + v sqrt(B)") {
+    // sqrt(2) + sqrt(3) = 3.146... < sqrt(10) = 3.162...
+    CHECK(SignPlusTwoSqrts(0, 1, 2, 1, 3) == 1);
+    CHECK(SignPlusSqrt(0, -1, 10) == -1);
+    CHECK(SignPlusTwoSqrts(mpq_class(0), 1, 2, -1, 10) == -1);
+    CHECK(SignPlusTwoSqrts(-mpq_class(3146, 1000), 1, 2, 1, 3) == 1);  // 3.14626...
+    CHECK(SignPlusTwoSqrts(-mpq_class(3147, 1000), 1, 2, 1, 3) == -1); // 3.14626...
+    // sqrt(9/4) + sqrt(1/4) = 2 exactly; a hair more under one root tips it.
+    CHECK(SignPlusTwoSqrts(2, -1, mpq_class(9, 4), -1, mpq_class(1, 4)) == 0);
+    CHECK(SignPlusTwoSqrts(2, -1, mpq_class(9, 4) + mpq_class(1, mpz_class(1) << 200), -1,
+                           mpq_class(1, 4)) == -1);
+    // sqrt(8) - sqrt(2) = sqrt(2): p = 0 against two roots of opposite sign.
+    CHECK(SignPlusTwoSqrts(0, 1, 8, -1, 2) == 1);
+    CHECK(SignPlusTwoSqrts(0, 1, 8, -1, 8) == 0);
+    CHECK(SignPlusSqrt(-3, 1, 9) == 0);
+    CHECK(SignPlusSqrt(-3, 1, 10) == 1);
+    CHECK(SignPlusSqrt(5, 0, 100) == 1);
+}
+
+TEST_CASE("exact: t rounded to the nearest long double") {
+    const long double one = 1;
+    auto root = [](mpq_class beta, int s, mpq_class disc, mpq_class a) {
+        return ExactRoot{std::move(a), std::move(beta), std::move(disc), s};
+    };
+    // IEEE division and sqrt round correctly: the references.
+    CHECK(RoundToLongDouble(root(468, 1, 0, 169)) == 468.0L / 169.0L);
+    CHECK(RoundToLongDouble(root(0, 1, 2, 1)) == std::sqrt(2.0L));
+    CHECK(RoundToLongDouble(root(0, 1, 8, 1)) == 2 * std::sqrt(2.0L));
+    CHECK(RoundToLongDouble(root(5, -1, 16, 1)) == 1); // sqrt(disc) rational: 5 - 4
+    // Halfway cases, 64-bit significand: ties go to even, a hair above goes up.
+    const mpq_class ulp1(1, mpz_class(1) << 63); // ulp of [1, 2)
+    CHECK(RoundToLongDouble(root(1 + ulp1 / 2, 1, 0, 1)) == 1);
+    CHECK(RoundToLongDouble(root(1 + 3 * ulp1 / 2, 1, 0, 1)) == 1 + 2 * std::ldexp(one, -63));
+    CHECK(RoundToLongDouble(root(1 + ulp1 / 2, 1, mpq_class(1, mpz_class(1) << 300), 1)) ==
+          1 + std::ldexp(one, -63));
+    CHECK(RoundToLongDouble(root(2 - ulp1 / 4, 1, 0, 1)) == 2); // rounds up across a binade
+    CHECK(RoundToLongDouble(root(mpq_class(mpz_class(1) << 200), 1, 0, 1)) == std::ldexp(one, 200));
+}
+
+TEST_CASE("exact: rays exactly tangent are hits (disc = 0)") {
+    SUBCASE("the Figure 2-10 scene at 600 x 600 has five tangent pixels, all red") {
+        const Scene scene = Figure2_10Scene();
+        const int tangent[5][2] = {{0, 0}, {200, -150}, {-200, -150}, {200, -300}, {-200, -300}};
+        const ExactFilter filter(scene, 600, 600);
+        for (const auto& p : tangent) {
+            CAPTURE(p[0]);
+            CAPTURE(p[1]);
+            CHECK(BookDiscriminant(scene, 600, 600, p[0], p[1], scene.spheres[0]) == 0);
+            CHECK(TraceRayExact(scene, 600, 600, p[0], p[1]).sphere == 0);
+            CHECK(filter.Trace(p[0], p[1]) == ExactFilter::kUndecided); // no filter decides 0
+        }
+        // t = -b / 2a at the tangent point: 3 on the axis, 468/169 at V = (1/3, -1/4, 1).
+        CHECK(TraceRayExact(scene, 600, 600, 0, 0).t == 3);
+        CHECK(TraceRayExact(scene, 600, 600, 200, -150).t == 468.0L / 169.0L);
+    }
+    SUBCASE("a tangent ray the book's double misses") {
+        // D = (13/84, 0, 1) against (0, 0, 255) r 39: r^2 (13^2 + 84^2) = 255^2 13^2.
+        const Scene scene = With({{{0, 0, 255}, 39, kRed}});
+        CHECK(BookDiscriminant(scene, 168, 1, 26, 0, scene.spheres[0]) == 0);
+        const ExactTrace trace = TraceRayExact(scene, 168, 1, 26, 0);
+        CHECK(trace.sphere == 0);
+        CHECK(trace.color == kRed);
+        CHECK(BookPixel(scene, 168, 1, 26, 0) == kGray); // rounding made disc < 0
+    }
+    SUBCASE("a circle of 20 tangent pixels at 60 x 60") {
+        const Scene scene = TangentCircle();
+        int tangent = 0;
+        for (int x = -30; x < 30; ++x)
+            for (int y = -30; y < 30; ++y)
+                if (x * x + y * y == 625) {
+                    ++tangent;
+                    CHECK(BookDiscriminant(scene, 60, 60, x, y, scene.spheres[0]) == 0);
+                    CHECK(TraceRayExact(scene, 60, 60, x, y).sphere == 0);
+                }
+        CHECK(tangent == 20);
+        ExactStats stats;
+        CheckFilteredEqualsUnfiltered(scene, 60, 60, &stats);
+        CHECK(stats.pixels_settled_exactly >= 20);
+    }
+    SUBCASE("a near miss next to a tangent stays a miss") {
+        Scene scene = With({{{0, 0, 255}, std::nextafter(39.0, 0.0), kRed}});
+        CHECK(BookDiscriminant(scene, 168, 1, 26, 0, scene.spheres[0]) < 0);
+        CHECK(TraceRayExact(scene, 168, 1, 26, 0).sphere == -1);
+    }
+}
+
+TEST_CASE("exact: a root at exactly t = t_min = 1 counts") {
+    // The ray of (-1, 0) at 64 x 64 is D = (-1/64, 0, 1); D - C = (0, 0, 1 - cz) has
+    // length r, so D is on the sphere, and as the center is before the plane, t1 = 1.
+    const double cz = 0.7505, r = 1 - cz; // r exact (Sterbenz)
+    const Scene scene = With({{{-1.0 / 64, 0, cz}, r, kRed}});
+    const ExactTrace trace = TraceRayExact(scene, 64, 64, -1, 0);
+    CHECK(trace.sphere == 0);
+    CHECK(trace.t == 1);
+    CHECK(BookPixel(scene, 64, 64, -1, 0) == kGray); // the book's t1 = 0.99999999999999978
+    auto [t1, t2] = IntersectRaySphere<double>(
+        Vec3<double>(0, 0, 0), CanvasToViewport<double>(-1, 0, 64, 64, scene), scene.spheres[0]);
+    CHECK(t1 < 1);
+    CHECK(t2 < t1);
+    SUBCASE("t = 1 as the nearer root t2, the far root behind it") {
+        const Scene s2 = With({{{-1.0 / 64, 0, 1.25}, 0.25, kRed}, {{0, 0, 1.5}, 0.3, kBlue}});
+        // red: t2 = 1 exactly; blue: t2 = 1.2 + ... > 1, so red is nearer.
+        const ExactTrace e = TraceRayExact(s2, 64, 64, -1, 0);
+        CHECK(e.sphere == 0);
+        CHECK(e.t == 1);
+    }
+    CheckFilteredEqualsUnfiltered(CrossingPlane(), 64, 64);
+}
+
+TEST_CASE("exact: equal t keeps the earlier sphere") {
+    // D = (1/3, 0, 1) meets (1, 0, 4) r 1 and (4, 0, 7) r 5 both first at t = 3.
+    const Sphere A{{1, 0, 4}, 1, kRed}, B{{4, 0, 7}, 5, kBlue};
+    const Scene AB = With({A, B}), BA = With({B, A});
+    CHECK(TraceRayExact(AB, 3, 1, 1, 0).sphere == 0);
+    CHECK(TraceRayExact(AB, 3, 1, 1, 0).t == 3);
+    CHECK(TraceRayExact(BA, 3, 1, 1, 0).sphere == 0);
+    CHECK(TraceRayExact(AB, 3, 1, 1, 0).color == kRed);
+    CHECK(TraceRayExact(BA, 3, 1, 1, 0).color == kBlue);
+    // The book's double rounds the two 3s apart and shows blue in both orders.
+    CHECK(BookPixel(AB, 3, 1, 1, 0) == kBlue);
+    CHECK(BookPixel(BA, 3, 1, 1, 0) == kBlue);
+    SUBCASE("the same sphere twice: the first wins every pixel") {
+        Canvas canvas(64, 64);
+        RenderExact(Duplicates(), canvas);
+        int blue = 0, red = 0;
+        for (const Color& c : canvas.Pixels()) {
+            blue += c == kBlue;
+            red += c == kRed;
+        }
+        CHECK(blue == 0);
+        CHECK(red > 0);
+    }
+}
+
+TEST_CASE("exact: the double book gets these wrong, exact gets them right") {
+    SUBCASE("a unit sphere at 1e8 through a telephoto viewport") {
+        const Scene scene = Telephoto(1e8);
+        Canvas exact(64, 64), book(64, 64);
+        RenderExact(scene, exact);
+        Render<double>(scene, book);
+        const int wrong = CountDifferent(exact, book);
+        CHECK(wrong > 0);
+        // Each pixel's true answer is the sign of the book's own b^2 - 4ac in rationals.
+        int checked = 0;
+        for (int x = -32; x < 32; ++x)
+            for (int y = -32; y < 32; ++y) {
+                const bool hit = BookDiscriminant(scene, 64, 64, x, y, scene.spheres[0]) >= 0;
+                const Color want = hit ? kRed : kGray;
+                checked += exact.At(ScreenX(64, x), ScreenY(64, y)) == want;
+            }
+        CHECK(checked == 64 * 64);
+    }
+}
+
+TEST_CASE("exact: the camera inside a sphere, spheres behind the camera") {
+    const Scene scene = Inside();
+    // Inside the red sphere (r 10 about O): t2 < 0 < 1 < t1 = 10 / |D| on the axis.
+    CHECK(TraceRayExact(scene, 64, 64, 0, 0).sphere == 0);
+    CHECK(TraceRayExact(scene, 64, 64, 0, 0).t == 10);
+    // The blue sphere's surface passes through O: looking down, t2 = 0 < 1 < t1.
+    const ExactTrace down = TraceRayExact(scene, 64, 64, 0, -32); // D = (0, -1/2, 1)
+    CHECK(down.sphere == 1);
+    CHECK(down.t == 2.4L); // c = 0, so t1 = -b / a = 2 <C, D> / <D, D> = 3 / (5/4)
+    // The green sphere behind the camera is never seen, however it is looked at.
+    const Scene behind = With({{{0, 0, -5}, 1, kGreen}, {{1, 2, -3}, 2, kGreen}});
+    Canvas canvas(32, 32);
+    RenderExact(behind, canvas);
+    for (const Color& c : canvas.Pixels())
+        CHECK(c == kGray);
+    CheckFilteredEqualsUnfiltered(scene, 64, 64);
+}
+
+TEST_CASE("exact: bad scenes are refused, out-of-range scenes are settled exactly") {
+    Canvas canvas(8, 8);
+    Scene nan = Figure2_10Scene();
+    nan.spheres[1].radius = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_AS(RenderExact(nan, canvas), std::invalid_argument);
+    Scene inf = Figure2_10Scene();
+    inf.Vw = std::numeric_limits<double>::infinity();
+    CHECK_THROWS_AS(RenderExactUnfiltered(inf, canvas), std::invalid_argument);
+    Scene flat = Figure2_10Scene();
+    flat.d = 0;
+    CHECK_THROWS_WITH_AS(TraceRayExact(flat, 8, 8, 0, 0),
+                         "the exact image needs projection_plane_d > 0", std::invalid_argument);
+
+    // Outside [2^-100, 2^100] the filter's bound is not proven: every pixel goes to GMP.
+    const double k = std::ldexp(1.0, -120); // scaling every length by 2^-120 is exact
+    const Scene tiny = With({{{0, 0, 3 * k}, k, kRed}, {{k, 0, 4 * k}, k, kBlue}}, k, k, k);
+    CHECK_FALSE(ExactFilter::Applies(tiny, 16, 16));
+    CHECK(ExactFilter::Applies(Figure2_10Scene(), 600, 600));
+    CHECK(ExactFilter::Applies(With({{{1e30, -1e-30, 0}, 1e30, kRed}}, 1e-30, 1e30, 1e30), 16384,
+                               16384));
+    ExactStats stats;
+    Canvas small(16, 16), unit(16, 16);
+    RenderExact(tiny, small, &stats);
+    CHECK(stats.pixels == 256);
+    CHECK(stats.pixels_settled_exactly == 256);
+    // t is unchanged when every length is scaled: the same image as at scale 1.
+    RenderExact(With({{{0, 0, 3}, 1, kRed}, {{1, 0, 4}, 1, kBlue}}), unit);
+    CHECK(CountDifferent(small, unit) == 0);
+}
+
+TEST_CASE("exact: the filter decides almost every pixel of the Figure 2-10 scene") {
+    const Scene scene = Figure2_10Scene();
+    ExactStats stats;
+    Canvas exact(600, 600), book(600, 600);
+    RenderExact(scene, exact, &stats);
+    CHECK(stats.pixels == 360000);
+    // The five tangent pixels must go to GMP; at most one pixel in ten thousand does.
+    CHECK(stats.pixels_settled_exactly >= 5);
+    CHECK(stats.pixels_settled_exactly <= 36);
+    // On this scene the book's double is right everywhere: the exact image is Figure 2-11.
+    Render<double>(scene, book);
+    CHECK(CountDifferent(exact, book) == 0);
+    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png");
+    CHECK(CountDifferent(exact, golden) == 0);
+}
+
+TEST_CASE("exact: filtered equals unfiltered on the default scene, 64 x 64") {
+    ExactStats stats;
+    CheckFilteredEqualsUnfiltered(Figure2_10Scene(), 64, 64, &stats);
+    CHECK(stats.pixels == 4096);
+    CHECK(stats.pixels_settled_exactly >= 1); // (0, 0) is tangent to the red sphere
+    CHECK(stats.pixels_settled_exactly <= 4);
+}
+
+TEST_SUITE("slow") {
+    TEST_CASE("exact: filtered equals unfiltered on hard scenes, 64 x 64") {
+        for (double distance : {1e4, 1e6, 1e8}) {
+            CAPTURE(distance);
+            CheckFilteredEqualsUnfiltered(Telephoto(distance), 64, 64);
+        }
+        CheckFilteredEqualsUnfiltered(Duplicates(), 64, 64);
+        CheckFilteredEqualsUnfiltered(EqualDepth(), 64, 64);
+        CheckFilteredEqualsUnfiltered(Ground(), 64, 64);
+        CheckFilteredEqualsUnfiltered(Figure2_10Scene(), 63, 65); // odd sizes, other loop bounds
+    }
+}
