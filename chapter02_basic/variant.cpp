@@ -1,5 +1,6 @@
 #include "variant.h"
 
+#include "exact_render.h"
 #include "intersect_ray_sphere.h"
 #include "intersect_ray_sphere_stable.h"
 #include "render.h"
@@ -9,12 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
-
-#if __has_include("exact_render.h")
-#include "exact_render.h"
-#define CGFS_HAVE_EXACT_RENDER 1
-#endif
 
 namespace cgfs {
 
@@ -150,11 +145,7 @@ void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas) {
     case Precision::long_double:
         return RenderWith<long double>(variant.quadratic, scene, canvas);
     case Precision::exact:
-#ifdef CGFS_HAVE_EXACT_RENDER
         return RenderExact(scene, canvas);
-#else
-        throw std::logic_error("--precision exact: RenderExact (exact_render.h) is not built yet");
-#endif
     }
 }
 
