@@ -1,9 +1,15 @@
 #include "probe.h"
 
+#include "exact_rational.h"
+#include "exact_render.h"
 #include "intersect_ray_sphere.h"
 #include "intersect_ray_sphere_stable.h"
 
+#include <gmpxx.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <ostream>
 #include <stdexcept>
 
@@ -74,7 +80,7 @@ template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) 
     case Precision::double_:
         break;
     case Precision::exact:
-        throw std::logic_error("--probe: the exact variant is not built yet");
+        throw std::logic_error("--probe: the exact variant has no formula"); // handled apart
     }
     return WithQuadratic<double>(variant.quadratic, f);
 }
@@ -125,6 +131,109 @@ void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, cons
     Line(out, "color", Num(p.color));
 }
 
+std::string Num(const mpq_class& q) {
+    return q.get_str();
+}
+
+std::string Num(const mpq_class& x, const mpq_class& y, const mpq_class& z) {
+    return Triple(Num(x), Num(y), Num(z));
+}
+
+// A root below t_min, where RoundToLongDouble does not apply: 256-bit floats
+// through the cancellation-free pair q/a, c/q, then the C library's rounding.
+long double ApproximateRoot(const mpq_class& a, const mpq_class& b, const mpq_class& c,
+                            const mpq_class& discriminant, bool plus) {
+    const mp_bitcnt_t bits = 256;
+    const mpf_class sqrt_disc(sqrt(mpf_class(discriminant, bits)), bits);
+    const mpf_class minus_b(-b, bits);
+    mpf_class q(sgn(b) < 0 ? mpf_class(minus_b + sqrt_disc, bits)
+                           : mpf_class(minus_b - sqrt_disc, bits),
+                bits);
+    q /= 2;
+    if (sgn(q) == 0)
+        return 0;
+    // q/a is the root with the sign of -b's side; c/q the other.
+    const bool q_over_a = plus == (sgn(b) < 0);
+    const mpf_class t = q_over_a ? mpf_class(q / mpf_class(a, bits), bits)
+                                 : mpf_class(mpf_class(c, bits) / q, bits);
+    mp_exp_t exponent = 0;
+    std::string digits = t.get_str(exponent, 10, 40);
+    const bool negative = !digits.empty() && digits[0] == '-';
+    if (negative)
+        digits.erase(0, 1);
+    const std::string text = std::string(negative ? "-" : "") + "0." + digits + "e" +
+                             std::to_string(static_cast<long>(exponent));
+    return std::strtold(text.c_str(), nullptr);
+}
+
+// --precision exact: the rays and coefficients as rationals, every decision exact.
+void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y) {
+    const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y);
+    const mpq_class Vx = mpq_class(x) * mpq_class(scene.Vw) / Cw;
+    const mpq_class Vy = mpq_class(y) * mpq_class(scene.Vh) / Ch;
+    const mpq_class Vz = mpq_class(scene.d);
+    const long double inf = std::numeric_limits<long double>::infinity();
+    Line(out, "variant", "exact");
+    Line(out, "C_w", std::to_string(Cw));
+    Line(out, "C_h", std::to_string(Ch));
+    Line(out, "C_x", std::to_string(x));
+    Line(out, "C_y", std::to_string(y));
+    Line(out, "S_x", std::to_string(ScreenX(Cw, x)));
+    Line(out, "S_y", std::to_string(ScreenY(Ch, y)));
+    Line(out, "V_w", Num(scene.Vw));
+    Line(out, "V_h", Num(scene.Vh));
+    Line(out, "d", Num(scene.d));
+    Line(out, "O", "(0, 0, 0)");
+    Line(out, "V_x = C_x * V_w / C_w", Num(Vx));
+    Line(out, "V_y = C_y * V_h / C_h", Num(Vy));
+    Line(out, "V_z = d", Num(Vz));
+    Line(out, "D = V - O", Num(Vx, Vy, Vz));
+    Line(out, "t_min", "1");
+    Line(out, "t_max", "inf");
+    const mpq_class a = Vx * Vx + Vy * Vy + Vz * Vz;
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& sphere = scene.spheres[i];
+        const mpq_class COx = -mpq_class(sphere.center.x), COy = -mpq_class(sphere.center.y),
+                        COz = -mpq_class(sphere.center.z), r = sphere.radius;
+        const mpq_class b = 2 * (COx * Vx + COy * Vy + COz * Vz);
+        const mpq_class c = COx * COx + COy * COy + COz * COz - r * r;
+        const mpq_class discriminant = b * b - 4 * a * c;
+        Line(out, "sphere", std::to_string(i));
+        Line(out, "  center C", Num(sphere.center));
+        Line(out, "  radius r", Num(sphere.radius));
+        Line(out, "  color", Num(sphere.color));
+        Line(out, "  CO = O - C", Num(COx, COy, COz));
+        Line(out, "  a = <D, D>", Num(a));
+        Line(out, "  b = 2<CO, D>", Num(b));
+        Line(out, "  c = <CO, CO> - r^2", Num(c));
+        Line(out, "  discriminant = b^2 - 4ac", Num(discriminant));
+        const int sign = sgn(discriminant);
+        Line(out, "  roots",
+             sign < 0    ? "none, the ray misses"
+             : sign == 0 ? "one double root, tangent"
+                         : "two");
+        if (sign < 0)
+            continue;
+        // t >= 1 with a > 0: t1 iff sqrt(disc) >= 2a + b, t2 iff -sqrt(disc) >= 2a + b.
+        const mpq_class k = 2 * a + b;
+        const bool t1_in = sgn(k) <= 0 || discriminant >= k * k;
+        const bool t2_in = sgn(k) <= 0 && discriminant <= k * k;
+        const mpq_class beta = -b / 2, quarter = discriminant / 4;
+        auto rounded = [&](bool in_range, int s) {
+            return in_range ? RoundToLongDouble(ExactRoot{a, beta, quarter, s})
+                            : ApproximateRoot(a, b, c, discriminant, s > 0);
+        };
+        Line(out, "  t1, rounded", Num(rounded(t1_in, +1)));
+        Line(out, "  t1 in [t_min, t_max]", YesNo(t1_in));
+        Line(out, "  t2, rounded", Num(rounded(t2_in, -1)));
+        Line(out, "  t2 in [t_min, t_max]", YesNo(t2_in));
+    }
+    Line(out, "closest_sphere",
+         trace.sphere < 0 ? "NULL (background)" : std::to_string(trace.sphere));
+    Line(out, "closest_t, rounded", Num(trace.sphere < 0 ? inf : trace.t));
+    Line(out, "color", Num(trace.color));
+}
+
 } // namespace
 
 void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
@@ -139,6 +248,13 @@ void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
 }
 
 ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {
+    if (variant.precision == Precision::exact) {
+        CheckProbeCoordinates(Cw, Ch, x, y);
+        const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y);
+        return ProbeResult{
+            x, y, trace.sphere,
+            trace.sphere < 0 ? std::numeric_limits<long double>::infinity() : trace.t, trace.color};
+    }
     return WithFormula(
         variant, [&]<typename T, auto Intersect, auto Discriminant>() {
             const PixelProbe<T> p = ProbePixel<T, Intersect, Discriminant>(scene, Cw, Ch, x, y);
@@ -169,6 +285,10 @@ std::string ProbeSummary(const ProbeResult& r, const Variant& variant) {
 
 void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
                 const Variant& variant) {
+    if (variant.precision == Precision::exact) {
+        CheckProbeCoordinates(Cw, Ch, x, y);
+        return PrintExactProbe(out, scene, Cw, Ch, x, y);
+    }
     WithFormula(
         variant, [&]<typename T, auto Intersect, auto Discriminant>() {
             PrintPixelProbe(out, scene, Cw, Ch,

@@ -2,6 +2,7 @@
 // against TraceRay's.
 
 #include "app.h"
+#include "exact_render.h"
 #include "intersect_ray_sphere_stable.h"
 #include "probe.h"
 #include "trace_ray.h"
@@ -304,4 +305,99 @@ TEST_CASE("probe: the summary the window's title shows") {
     CHECK(corner.sphere == -1);
     CHECK(corner.color == Color{255, 255, 255});
     CHECK(ProbeSummary(corner, kDouble) == "C = (-300, 299): background");
+}
+
+TEST_CASE("probe: --precision exact, rationals and exact decisions") {
+    const Variant exact{Precision::exact, Quadratic::book};
+    const Scene scene = Figure2_10Scene();
+    SUBCASE("pixel (0, -150): the coefficients as fractions, t rounded once") {
+        auto v = Parse(ProbeText(scene, 600, 600, 0, -150, exact));
+        CHECK(v["variant"] == "exact");
+        CHECK(v["S_y"] == "449");
+        CHECK(v["V_y = C_y * V_h / C_h"] == "-1/4");
+        CHECK(v["D = V - O"] == "(0, -1/4, 1)");
+        CHECK(v["sphere 0: a = <D, D>"] == "17/16");
+        CHECK(v["sphere 0: b = 2<CO, D>"] == "-13/2");
+        CHECK(v["sphere 0: c = <CO, CO> - r^2"] == "9");
+        CHECK(v["sphere 0: discriminant = b^2 - 4ac"] == "4");
+        CHECK(v["sphere 0: roots"] == "two");
+        CHECK(v["sphere 0: t1, rounded"] == "4");
+        CHECK(std::strtold(v["sphere 0: t2, rounded"].c_str(), nullptr) == 36.0L / 17.0L);
+        CHECK(v["sphere 1: discriminant = b^2 - 4ac"] == "-67/4");
+        CHECK(v["sphere 1: roots"] == "none, the ray misses");
+        CHECK(v.count("sphere 1: t1, rounded") == 0);
+        CHECK(v["closest_sphere"] == "0");
+        CHECK(v["closest_t, rounded"] == v["sphere 0: t2, rounded"]);
+        CHECK(v["color"] == "(255, 0, 0)");
+    }
+    SUBCASE("pixel (0, 0): exactly tangent to the red sphere, a hit") {
+        auto v = Parse(ProbeText(scene, 600, 600, 0, 0, exact));
+        CHECK(v["sphere 0: discriminant = b^2 - 4ac"] == "0");
+        CHECK(v["sphere 0: roots"] == "one double root, tangent");
+        CHECK(v["sphere 0: t1, rounded"] == "3");
+        CHECK(v["sphere 0: t2, rounded"] == "3");
+        CHECK(v["closest_sphere"] == "0");
+    }
+    SUBCASE("roots before the projection plane and behind the camera: out of range") {
+        Scene s;
+        s.spheres = {{{0, 0, 1}, 1, {9, 8, 7}}, {{0, 0, -5}, 1, {6, 5, 4}}};
+        auto v = Parse(ProbeText(s, 1, 1, 0, 0, exact));
+        CHECK(v["sphere 0: t1, rounded"] == "2");
+        CHECK(v["sphere 0: t2, rounded"] == "0");
+        CHECK(v["sphere 0: t2 in [t_min, t_max]"] == "no");
+        CHECK(v["sphere 1: t1, rounded"] == "-4");
+        CHECK(v["sphere 1: t1 in [t_min, t_max]"] == "no");
+        CHECK(v["sphere 1: t2, rounded"] == "-6");
+        CHECK(v["sphere 1: t2 in [t_min, t_max]"] == "no");
+        CHECK(v["closest_sphere"] == "0");
+        CHECK(ProbeSummary(Probe(s, 1, 1, 0, 0, exact), exact) == "C = (0, 0): sphere 0, t = 2");
+    }
+    SUBCASE("5 x 3: the rays as fractions") {
+        auto v = Parse(ProbeText(scene, 5, 3, 2, -1, exact));
+        CHECK(v["V_x = C_x * V_w / C_w"] == "2/5");
+        CHECK(v["V_y = C_y * V_h / C_h"] == "-1/3");
+    }
+    SUBCASE("off the canvas") {
+        std::ostringstream out;
+        CHECK_THROWS_AS(PrintProbe(out, scene, 5, 3, 0, 2, exact), UsageError);
+        CHECK_THROWS_AS(Probe(scene, 5, 3, 0, 2, exact), UsageError);
+        CHECK(out.str().empty());
+    }
+    SUBCASE("its decisions make RenderExact's image, pixel for pixel") {
+        Scene s = scene;
+        s.background_color = {1, 2, 3};
+        s.spheres.push_back({{0.3, 0.3, 1.2}, 0.5, {10, 20, 30}}); // crosses t = 1
+        s.spheres.push_back({{0, 0, -3}, 2, {40, 50, 60}});        // behind the camera
+        s.spheres.push_back({{2, 0, 4}, 1, {70, 80, 90}});         // blue's twin
+        const int Cw = 41, Ch = 31;
+        Canvas canvas(Cw, Ch);
+        RenderExact(s, canvas);
+        for (int x = -Cw / 2; x < (Cw + 1) / 2; ++x)
+            for (int y = -Ch / 2; y < (Ch + 1) / 2; ++y) {
+                auto v = Parse(ProbeText(s, Cw, Ch, x, y, exact));
+                // The nearest root the probe itself finds in [t_min, t_max], earlier sphere on
+                // ties.
+                int nearest = -1;
+                long double nearest_t = std::numeric_limits<long double>::infinity();
+                for (std::size_t i = 0; i < s.spheres.size(); ++i)
+                    for (const char* root : {"t1", "t2"}) {
+                        const std::string key = "sphere " + std::to_string(i) + ": " + root;
+                        if (v[key + " in [t_min, t_max]"] != "yes")
+                            continue;
+                        const long double t = std::strtold(v[key + ", rounded"].c_str(), nullptr);
+                        CHECK(t >= 1);
+                        if (t < nearest_t) {
+                            nearest_t = t;
+                            nearest = static_cast<int>(i);
+                        }
+                    }
+                CHECK(v["closest_sphere"] ==
+                      (nearest < 0 ? std::string("NULL (background)") : std::to_string(nearest)));
+                const Color painted = canvas.At(ScreenX(Cw, x), ScreenY(Ch, y));
+                const ProbeResult r = Probe(s, Cw, Ch, x, y, exact);
+                CHECK(r.color == painted);
+                CHECK(r.sphere == nearest);
+                CHECK(r.t == nearest_t);
+            }
+    }
 }
