@@ -1,5 +1,6 @@
 // Scene files (docs/scenes.md): what parses, and the exact message for every bad input.
 
+#include "image_file.h"
 #include "render.h"
 #include "scene_file.h"
 
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -449,4 +451,30 @@ TEST_CASE("scene file: the shipped scenes show what their comments say") {
         const double inf = std::numeric_limits<double>::infinity();
         CHECK(TraceRay(Vec3<double>(0, 0, 0), Vec3<double>(0, 0, 1), -inf, inf, scene) == kRed);
     }
+}
+
+TEST_CASE("scene file: docs/scenes.md shows each scene's text and its render") {
+    std::ifstream in(CGFS_SOURCE_DIR "/docs/scenes.md");
+    std::ostringstream doc;
+    doc << in.rdbuf();
+    int count = 0;
+    for (const auto& entry :
+         fs::directory_iterator(fs::path(CGFS_SOURCE_DIR) / "chapter02_basic" / "scenes")) {
+        if (entry.path().extension() != ".scene")
+            continue;
+        const std::string name = entry.path().stem().string();
+        CAPTURE(name);
+        std::ifstream file(entry.path(), std::ios::binary);
+        std::ostringstream text;
+        text << file.rdbuf();
+        CHECK(doc.str().find("```\n" + text.str() + "```\n") != std::string::npos);
+        const std::string image = "images/scene_" + name + ".png";
+        CHECK(doc.str().find("<img src=\"" + image + "\"") != std::string::npos);
+        const Canvas shown = ReadPNG(CGFS_SOURCE_DIR "/docs/" + image);
+        Canvas rendered(300, 300);
+        Render(LoadSceneFile(entry.path().string()), rendered);
+        CHECK(shown.Pixels() == rendered.Pixels());
+        ++count;
+    }
+    CHECK(count == 6);
 }
