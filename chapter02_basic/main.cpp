@@ -3,12 +3,14 @@
 #include "app.h"
 #include "image_file.h"
 #include "live.h"
+#include "probe.h"
 #include "variant.h"
 #include "window.h"
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 using namespace cgfs;
 
@@ -35,6 +37,7 @@ int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendere
     try {
         Canvas canvas = rendered;
         Variant variant = options.variant;
+        std::optional<std::pair<int, int>> mouse; // canvas coordinates under the mouse
         std::string under_mouse;
         Window window(WindowTitle(variant, render_ms, under_mouse), canvas.Cw(), canvas.Ch());
         window.Show(canvas);
@@ -61,6 +64,17 @@ int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendere
             }
             if (event.kind == WindowEvent::redraw)
                 window.Show(canvas);
+            if (event.kind == WindowEvent::mouse_move) {
+                const int x = CanvasX(canvas.Cw(), event.Sx);
+                const int y = CanvasY(canvas.Ch(), event.Sy);
+                const bool on_canvas = x >= canvas.XBegin() && x < canvas.XEnd() &&
+                                       y >= canvas.YBegin() && y < canvas.YEnd();
+                mouse = on_canvas ? std::optional(std::pair{x, y}) : std::nullopt;
+            }
+            under_mouse = mouse ? ProbeSummary(Probe(scene, canvas.Cw(), canvas.Ch(), mouse->first,
+                                                     mouse->second, variant),
+                                               variant)
+                                : "";
             window.SetTitle(WindowTitle(variant, render_ms, under_mouse));
         }
     } catch (const std::runtime_error& e) {

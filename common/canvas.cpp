@@ -23,4 +23,8 @@ void Canvas::PutPixel(int x, int y, Color color) {
     pixels_[static_cast<std::size_t>(ScreenY(Ch_, y)) * Cw_ + ScreenX(Cw_, x)] = color;
 }
 
+int CanvasX(int Cw, int Sx) { return Sx - Cw / 2; }
+
+int CanvasY(int Ch, int Sy) { return (Ch - Ch / 2) - 1 - Sy; }
+
 } // namespace cgfs

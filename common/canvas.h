@@ -37,5 +37,8 @@ class Canvas {
 // The canvas-to-screen mapping of the book's demo, extended to odd sizes.
 int ScreenX(int Cw, int x);
 int ScreenY(int Ch, int y);
+// ...and back: the canvas coordinates of screen pixel (Sx, Sy).
+int CanvasX(int Cw, int Sx);
+int CanvasY(int Ch, int Sy);
 
 } // namespace cgfs

@@ -121,11 +121,10 @@ Canvas ReadPNG(const std::string& path) {
     if (!data)
         throw ImageFileError(path + ": " + stbi_failure_reason());
     Canvas canvas(w, h);
-    // Fill through PutPixel's inverse: screen (Sx, Sy) is canvas (Sx - floor(w/2), ceil(h/2) - 1 - Sy).
     for (int Sy = 0; Sy < h; ++Sy)
         for (int Sx = 0; Sx < w; ++Sx) {
             const unsigned char* p = data.get() + (static_cast<std::size_t>(Sy) * w + Sx) * 3;
-            canvas.PutPixel(Sx - w / 2, (h - h / 2) - 1 - Sy, Color{p[0], p[1], p[2]});
+            canvas.PutPixel(CanvasX(w, Sx), CanvasY(h, Sy), Color{p[0], p[1], p[2]});
         }
     return canvas;
 }

@@ -90,3 +90,15 @@ TEST_CASE("PutPixel") {
             CHECK(c == Color{1, 2, 3});
     }
 }
+
+TEST_CASE("canvas coordinates from screen coordinates") {
+    // CanvasX, CanvasY invert ScreenX, ScreenY on every pixel, odd or even.
+    for (int C : {1, 2, 3, 600, 601})
+        for (int S = 0; S < C; ++S) {
+            CHECK(ScreenX(C, CanvasX(C, S)) == S);
+            CHECK(ScreenY(C, CanvasY(C, S)) == S);
+        }
+    CHECK(CanvasX(600, 0) == -300);
+    CHECK(CanvasY(600, 0) == 299);
+    CHECK(CanvasY(5, 4) == -2);
+}

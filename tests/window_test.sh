@@ -4,6 +4,8 @@
 # Esc quit, and that with no display it exits 1 suggesting -o.
 set -euo pipefail
 bin=$(realpath "$1")
+# An extreme scene whose variants render differently (docs/accuracy.md).
+scene=$(realpath "$(dirname "$0")/../chapter02_basic/scenes/extreme/telephoto_1e4.scene")
 for tool in xvfb-run xdotool import compare; do
     command -v "$tool" >/dev/null || { echo "window test needs $tool (.ci/install-deps)"; exit 1; }
 done
@@ -55,7 +57,7 @@ wid=$(timeout 20 xdotool search --sync --name "Chapter 2: Basic Raytracing" | he
 [ -n "$wid" ] || fail "no window titled 'Chapter 2: Basic Raytracing'"
 title=$(xdotool getwindowname "$wid")
 case "$title" in
-"Computer Graphics from Scratch - Chapter 2: Basic Raytracing | double/book "*" ms") ;;
+"Computer Graphics from Scratch - Chapter 2: Basic Raytracing | double/book "*" ms"*) ;;
 *) fail "title is '$title'" ;;
 esac
 eval "$(xdotool getwindowgeometry --shell "$wid")"
@@ -86,5 +88,47 @@ wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
 INSIDE
 
-xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$bin"
+cat >>inside.sh <<'INSIDE'
+
+# Live controls on an extreme scene: P and F re-render with the next variant,
+# the title names it, and the pixel under the mouse is probed.
+scene=$2
+size=200x200
+"$bin" "$scene" --size $size --precision float -o float.png
+"$bin" "$scene" --size $size --precision double -o double.png
+"$bin" "$scene" --size $size --precision double --quadratic stable -o double_stable.png
+[ "$(compare -metric AE float.png double.png null: 2>&1 || true)" != 0 ] \
+    || fail "float and double render $scene alike: the test could not see a switch"
+
+title_has() {
+    local wid=$1 want=$2
+    for _ in $(seq 50); do
+        case "$(xdotool getwindowname "$wid")" in *"$want"*) return 0 ;; esac
+        sleep 0.1
+    done
+    fail "title '$(xdotool getwindowname "$wid")' lacks '$want'"
+}
+
+"$bin" "$scene" --size $size --precision float >out.txt 2>err.txt &
+pid=$!
+wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
+wait_for_image "$wid" float.png
+title_has "$wid" "| float/book "
+xdotool windowfocus --sync "$wid"
+xdotool key p
+wait_for_image "$wid" double.png
+title_has "$wid" "| double/book "
+echo "P switched float/book to double/book and the window shows its render"
+xdotool key f
+wait_for_image "$wid" double_stable.png
+title_has "$wid" "| double/stable "
+echo "F switched to double/stable and the window shows its render"
+xdotool mousemove --window "$wid" 100 40
+title_has "$wid" "| C = (0, 59): "
+echo "the title probes the pixel under the mouse: $(xdotool getwindowname "$wid")"
+xdotool key q
+wait_exit "$pid" || fail "Q: exit status $?"
+INSIDE
+
+xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$bin" "$scene"
 echo "window test passed"
