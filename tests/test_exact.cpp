@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -216,6 +217,28 @@ TEST_CASE("exact: equal t keeps the earlier sphere") {
     // The book's double rounds the two 3s apart and shows blue in both orders.
     CHECK(BookPixel(AB, 3, 1, 1, 0) == kBlue);
     CHECK(BookPixel(BA, 3, 1, 1, 0) == kBlue);
+    SUBCASE("the filter cannot decide the tie, the whole render still keeps the first") {
+        CHECK(ExactFilter(AB, 3, 1).Trace(1, 0) == ExactFilter::kUndecided);
+        Canvas ab(3, 1), ba(3, 1);
+        RenderExact(AB, ab);
+        RenderExact(BA, ba);
+        CHECK(ab.At(ScreenX(3, 1), 0) == kRed);
+        CHECK(ba.At(ScreenX(3, 1), 0) == kBlue);
+    }
+    SUBCASE("near ties: one ulp of radius decides, against the book's rounding") {
+        // B one ulp larger meets the ray just before t = 3: the later sphere wins.
+        const Sphere B_larger{{4, 0, 7}, std::nextafter(5.0, 6.0), kBlue};
+        const Sphere B_smaller{{4, 0, 7}, std::nextafter(5.0, 4.0), kBlue};
+        const Scene larger = With({A, B_larger}), smaller = With({A, B_smaller});
+        CHECK(TraceRayExact(larger, 3, 1, 1, 0).sphere == 1);
+        CHECK(TraceRayExact(smaller, 3, 1, 1, 0).sphere == 0);
+        Canvas l(3, 1), s(3, 1);
+        RenderExact(larger, l);
+        RenderExact(smaller, s);
+        CHECK(l.At(ScreenX(3, 1), 0) == kBlue);
+        CHECK(s.At(ScreenX(3, 1), 0) == kRed);
+        CHECK(BookPixel(smaller, 3, 1, 1, 0) == kBlue); // the book's t for B is still < A's
+    }
     SUBCASE("the same sphere twice: the first wins every pixel") {
         Canvas canvas(64, 64);
         RenderExact(Duplicates(), canvas);
@@ -322,6 +345,61 @@ TEST_CASE("exact: filtered equals unfiltered on the default scene, 64 x 64") {
 }
 
 TEST_SUITE("slow") {
+    TEST_CASE("exact: filtered equals unfiltered on random scenes across the range") {
+        // Scaling every length by 2^k leaves every t, so every pixel, unchanged: the filtered
+        // render at scale 2^k must equal the unfiltered one at scale 1, for k up to +-90.
+        std::mt19937_64 rng(20261213);
+        auto uniform = [&](double lo, double hi) {
+            return std::uniform_real_distribution<double>(lo, hi)(rng);
+        };
+        for (int trial = 0; trial < 150; ++trial) {
+            Scene unit = With({}, uniform(0.25, 4), uniform(0.25, 4), uniform(0.25, 2));
+            const int spheres = 1 + trial % 4;
+            for (int i = 0; i < spheres; ++i) {
+                const double z = uniform(-2, 8);
+                unit.spheres.push_back({{uniform(-2, 2) * z, uniform(-2, 2) * z, z},
+                                        uniform(0.05, 3),
+                                        Color{static_cast<std::uint8_t>(40 * i), 0, 0}});
+            }
+            if (trial % 5 == 0) // a duplicate: ties on every pixel it covers
+                unit.spheres.push_back(unit.spheres.front());
+            const int k = static_cast<int>(rng() % 181) - 90;
+            Scene scaled = unit;
+            scaled.Vw = std::ldexp(unit.Vw, k);
+            scaled.Vh = std::ldexp(unit.Vh, k);
+            scaled.d = std::ldexp(unit.d, k);
+            for (Sphere& s : scaled.spheres) {
+                s.center = {std::ldexp(s.center.x, k), std::ldexp(s.center.y, k),
+                            std::ldexp(s.center.z, k)};
+                s.radius = std::ldexp(s.radius, k);
+            }
+            CAPTURE(trial);
+            CAPTURE(k);
+            REQUIRE(ExactFilter::Applies(scaled, 16, 12));
+            Canvas filtered(16, 12), unfiltered(16, 12);
+            RenderExact(scaled, filtered);
+            RenderExactUnfiltered(unit, unfiltered);
+            CHECK(CountDifferent(filtered, unfiltered) == 0);
+        }
+    }
+
+    TEST_CASE("exact: filtered equals unfiltered at the parser's extreme magnitudes") {
+        // Every number 0, 1e-30 or 1e30 and mixes of them: the bound must hold at the ends.
+        const double lo = 1e-30, hi = 1e30;
+        const std::vector<Scene> scenes = {
+            With({{{0, 0, hi}, hi / 2, kRed}, {{lo, 0, lo}, lo, kBlue}}, hi, hi, hi),
+            With({{{0, 0, hi}, hi, kRed}, {{0, -lo, 3 * lo}, lo, kBlue}}, lo, lo, lo),
+            With({{{hi, hi, hi}, hi, kRed}, {{-lo, lo, lo}, hi, kBlue}}, hi, lo, lo),
+            With({{{0, -hi, 0}, hi, kGreen}, {{0, 0, lo}, lo, kRed}}, lo, lo, lo),
+            With({{{lo, lo, hi}, lo, kRed}, {{0, 0, hi}, 1, kBlue}}, lo, lo, hi),
+        };
+        for (std::size_t i = 0; i < scenes.size(); ++i) {
+            CAPTURE(i);
+            REQUIRE(ExactFilter::Applies(scenes[i], 16, 16));
+            CheckFilteredEqualsUnfiltered(scenes[i], 16, 16);
+        }
+    }
+
     TEST_CASE("exact: filtered equals unfiltered on hard scenes, 64 x 64") {
         for (double distance : {1e4, 1e6, 1e8}) {
             CAPTURE(distance);
