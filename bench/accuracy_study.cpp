@@ -7,6 +7,8 @@
 #include "scene_file.h"
 #include "variant.h"
 
+#include <gmpxx.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -154,8 +157,9 @@ std::vector<StudyScene> LoadScenes(const StudyOptions& options) {
 struct Measurement {
     Variant variant;
     std::optional<std::string> refused; // CheckRange's message
-    double median_ms = 0, mrays_per_s = 0;
+    double median_ms = 0, fastest_ms = 0, mrays_per_s = 0;
     long differing = 0;
+    std::vector<std::pair<int, int>> wrong; // canvas coordinates of the first few wrong pixels
     std::optional<Canvas> image;
 };
 
@@ -174,47 +178,104 @@ struct SceneResult {
 const Variant kBookDouble{Precision::double_, Quadratic::book};
 const Variant kStableDouble{Precision::double_, Quadratic::stable};
 const Variant kExact{Precision::exact, Quadratic::book};
+constexpr std::size_t kWrongListed = 8;
 
-// The median of `reps` timed renders after one warm-up, in milliseconds.
-double MedianMilliseconds(int reps, const Variant& variant, const Scene& scene, Canvas& canvas) {
+double Milliseconds(const Variant& variant, const Scene& scene, Canvas& canvas) {
+    const auto start = std::chrono::steady_clock::now();
     RenderVariant(variant, scene, canvas);
-    std::vector<double> ms;
-    for (int i = 0; i < reps; i++) {
-        const auto start = std::chrono::steady_clock::now();
-        RenderVariant(variant, scene, canvas);
-        const auto stop = std::chrono::steady_clock::now();
-        ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    return ms[ms.size() / 2];
-}
-
-long Differing(const Canvas& a, const Canvas& b) {
-    long n = 0;
-    for (std::size_t i = 0; i < a.Pixels().size(); i++)
-        n += !(a.Pixels()[i] == b.Pixels()[i]);
-    return n;
+    const auto stop = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::milli>(stop - start).count();
 }
 
 SceneResult Measure(const StudyScene& study, int reps) {
     SceneResult result{study, {}, {}};
-    for (const Variant& variant : AllVariants()) {
-        Measurement m{variant, CheckRange(variant, study.scene), 0, 0, 0, std::nullopt};
-        if (!m.refused) {
-            Canvas canvas(study.size, study.size);
-            m.median_ms = MedianMilliseconds(reps, variant, study.scene, canvas);
-            m.mrays_per_s = double(study.size) * study.size / (m.median_ms * 1e3);
-            m.image = canvas;
+    for (const Variant& variant : AllVariants())
+        result.measurements.push_back(
+            {variant, CheckRange(variant, study.scene), 0, 0, 0, 0, {}, {}});
+
+    // One warm-up each, then the variants take turns, so that the machine's other load
+    // falls on all of them alike and their ratios stay fair.
+    std::vector<std::vector<double>> ms(result.measurements.size());
+    for (int rep = -1; rep < reps; rep++)
+        for (std::size_t i = 0; i < result.measurements.size(); i++) {
+            Measurement& m = result.measurements[i];
+            if (m.refused)
+                continue;
+            if (!m.image)
+                m.image.emplace(study.size, study.size);
+            const double t = Milliseconds(m.variant, study.scene, *m.image);
+            if (rep >= 0)
+                ms[i].push_back(t);
         }
-        result.measurements.push_back(std::move(m));
-        std::fprintf(stderr, "  %-20s %-18s done\n", study.name.c_str(), Name(variant).c_str());
+    for (std::size_t i = 0; i < result.measurements.size(); i++) {
+        Measurement& m = result.measurements[i];
+        if (m.refused)
+            continue;
+        std::sort(ms[i].begin(), ms[i].end());
+        m.median_ms = ms[i][ms[i].size() / 2];
+        m.fastest_ms = ms[i].front();
+        m.mrays_per_s = double(study.size) * study.size / (m.median_ms * 1e3);
     }
+
     Canvas exact(study.size, study.size);
     RenderExact(study.scene, exact, &result.exact_stats);
-    for (Measurement& m : result.measurements)
-        if (m.image)
-            m.differing = Differing(*m.image, exact);
+    for (Measurement& m : result.measurements) {
+        if (!m.image)
+            continue;
+        for (int Sy = 0; Sy < study.size; Sy++)
+            for (int Sx = 0; Sx < study.size; Sx++)
+                if (!(m.image->At(Sx, Sy) == exact.At(Sx, Sy)) &&
+                    m.differing++ < long(kWrongListed))
+                    m.wrong.push_back({Sx - study.size / 2, study.size - study.size / 2 - 1 - Sy});
+    }
+    std::fprintf(stderr, "  measured %s\n", study.name.c_str());
     return result;
+}
+
+// How near the ray of canvas (x, y) comes to an exact tie of TraceRay's rules, in
+// rationals: a sphere met at exactly t = t_min = 1 (a + b + c = 0) or touched
+// (b^2 - 4ac = 0). The gap is relative: |a + b + c| / (|a| + |b| + |c|) or
+// |b^2 - 4ac| / (b^2 + |4ac|); 0 is an exact tie.
+struct NearestTie {
+    double gap = 1;
+    std::string what; // "sphere 2 at t = 1", "sphere 1 tangent"
+};
+
+NearestTie Nearest(const Scene& scene, int Cw, int Ch, int x, int y) {
+    const mpq_class D[3] = {mpq_class(x) * scene.Vw / Cw, mpq_class(y) * scene.Vh / Ch, scene.d};
+    NearestTie nearest;
+    for (std::size_t i = 0; i < scene.spheres.size(); i++) {
+        const Sphere& s = scene.spheres[i];
+        const mpq_class CO[3] = {-mpq_class(s.center.x), -mpq_class(s.center.y),
+                                 -mpq_class(s.center.z)};
+        const mpq_class r = s.radius;
+        const mpq_class a = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
+        const mpq_class b = 2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]);
+        const mpq_class c = CO[0] * CO[0] + CO[1] * CO[1] + CO[2] * CO[2] - r * r;
+        const std::string sphere = "sphere " + std::to_string(i + 1);
+        const double at_t_min = mpq_class(abs(a + b + c) / (abs(a) + abs(b) + abs(c))).get_d();
+        const double touch = mpq_class(abs(b * b - 4 * a * c) / (b * b + abs(4 * a * c))).get_d();
+        if (at_t_min < nearest.gap)
+            nearest = {at_t_min, sphere + " at t = 1"};
+        if (touch < nearest.gap)
+            nearest = {touch, sphere + " tangent"};
+    }
+    return nearest;
+}
+
+// Closer than double's resolution: no rounding of the book's quantities can decide it.
+constexpr double kNearTie = std::numeric_limits<double>::epsilon();
+
+// "exact tie: ...", "near-tie: ... within 3e-17", or nothing when no tie is near.
+std::string TieNote(const NearestTie& tie) {
+    if (tie.gap == 0)
+        return "exact tie: " + tie.what;
+    if (tie.gap < kNearTie) {
+        char gap[32];
+        std::snprintf(gap, sizeof gap, "%.1g", tie.gap);
+        return "near-tie: " + tie.what + " within " + gap;
+    }
+    return "";
 }
 
 std::string Format(const char* format, double v) {
@@ -242,17 +303,23 @@ std::string ErrorMapPath(const std::string& scene, const Variant& variant) {
     return "images/error_" + scene + "_" + FileName(variant) + ".png";
 }
 
-// The variant's image faded toward white, its pixels that differ from exact in magenta.
+// The variant's image faded toward white, each pixel that differs from exact marked by a
+// magenta square 5 pixels wide, so that a single one still shows when the page shrinks it.
 Canvas ErrorMap(const Canvas& image, const Canvas& exact) {
-    Canvas map(image.Cw(), image.Ch());
-    for (int Sy = 0; Sy < image.Ch(); Sy++)
-        for (int Sx = 0; Sx < image.Cw(); Sx++) {
+    const int Cw = image.Cw(), Ch = image.Ch();
+    Canvas map(Cw, Ch);
+    const auto fade = [](std::uint8_t v) { return std::uint8_t(v / 3 + 170); };
+    for (int Sy = 0; Sy < Ch; Sy++)
+        for (int Sx = 0; Sx < Cw; Sx++) {
             const Color c = image.At(Sx, Sy);
-            const auto fade = [](std::uint8_t v) { return std::uint8_t(v / 3 + 170); };
-            const Color shown =
-                c == exact.At(Sx, Sy) ? Color{fade(c.r), fade(c.g), fade(c.b)} : Color{255, 0, 255};
-            map.PutPixel(Sx - image.Cw() / 2, image.Ch() - image.Ch() / 2 - 1 - Sy, shown);
+            map.PutPixel(Sx - Cw / 2, Ch - Ch / 2 - 1 - Sy, {fade(c.r), fade(c.g), fade(c.b)});
         }
+    for (int Sy = 0; Sy < Ch; Sy++)
+        for (int Sx = 0; Sx < Cw; Sx++)
+            if (!(image.At(Sx, Sy) == exact.At(Sx, Sy)))
+                for (int dy = -2; dy <= 2; dy++)
+                    for (int dx = -2; dx <= 2; dx++) // PutPixel ignores what falls off the canvas
+                        map.PutPixel(Sx + dx - Cw / 2, Ch - Ch / 2 - 1 - (Sy + dy), {255, 0, 255});
     return map;
 }
 
@@ -313,17 +380,18 @@ void SceneSection(std::ostream& md, const SceneResult& r, bool extreme) {
     std::istringstream header(r.scene.header);
     for (std::string line; std::getline(header, line);)
         md << "> " << line << "\n";
-    md << "\n| variant | ms per frame | Mrays/s | time / double/book | pixels differing from exact "
-          "| share |\n|---|---:|---:|---:|---:|---:|\n";
+    md << "\n| variant | ms per frame | fastest ms | Mrays/s | time / double/book | pixels "
+          "differing from exact | share |\n|---|---:|---:|---:|---:|---:|---:|\n";
     const double base = r.Of(kBookDouble).median_ms;
     for (const Measurement& m : r.measurements) {
         if (m.refused) {
-            md << "| " << Name(m.variant) << " | refused | | | refused | |\n";
+            md << "| " << Name(m.variant) << " | refused | | | | refused | |\n";
             continue;
         }
         md << "| " << Name(m.variant) << " | " << Format("%.3f", m.median_ms) << " | "
-           << Format("%.2f", m.mrays_per_s) << " | " << Format("%.2fx", m.median_ms / base) << " | "
-           << m.differing << " | " << Share(m.differing, size) << " |\n";
+           << Format("%.3f", m.fastest_ms) << " | " << Format("%.2f", m.mrays_per_s) << " | "
+           << Format("%.2fx", m.median_ms / base) << " | " << m.differing << " | "
+           << Share(m.differing, size) << " |\n";
     }
     for (const Measurement& m : r.measurements)
         if (m.refused)
@@ -331,24 +399,40 @@ void SceneSection(std::ostream& md, const SceneResult& r, bool extreme) {
     const ExactStats& s = r.exact_stats;
     md << "\nThe exact image's filter decided " << (s.pixels - s.pixels_settled_exactly) << " of "
        << s.pixels << " pixels; GMP rationals settled " << s.pixels_settled_exactly << ".\n";
-    if (extreme) {
-        md << "\nError maps: each variant's image faded, the pixels that differ from the exact "
-              "image in magenta (the last is the exact image itself).\n\n";
-        md << "|";
-        for (const Measurement& m : r.measurements)
-            md << " " << Name(m.variant) << " |";
-        md << "\n|";
-        for (std::size_t i = 0; i < r.measurements.size(); i++)
-            md << "---|";
-        md << "\n|";
-        for (const Measurement& m : r.measurements) {
-            if (m.refused)
-                md << " refused |";
-            else
-                md << " <img src=\"" << ErrorMapPath(r.scene.name, m.variant)
-                   << "\" width=\"120\" alt=\"" << Name(m.variant) << "\"> |";
+    for (const Measurement& m : r.measurements)
+        if (m.differing > 0 && std::size_t(m.differing) <= kWrongListed) {
+            md << "\n" << Name(m.variant) << " is wrong at canvas";
+            for (std::size_t i = 0; i < m.wrong.size(); i++) {
+                const auto [x, y] = m.wrong[i];
+                const std::string ties = TieNote(Nearest(r.scene.scene, size, size, x, y));
+                md << (i == 0 ? " " : ", ") << "(" << x << ", " << y << ")"
+                   << (ties.empty() ? "" : " [" + ties + "]");
+            }
+            md << ".\n";
         }
-        md << "\n";
+    if (extreme) {
+        md << "\nError maps: each variant's image faded, its pixels that differ from the exact "
+              "image marked in magenta (5 x 5 squares); the last is the exact image itself.\n";
+        const std::size_t columns = 4;
+        for (std::size_t row = 0; row < r.measurements.size(); row += columns) {
+            const std::size_t end = std::min(row + columns, r.measurements.size());
+            md << "\n|";
+            for (std::size_t i = row; i < end; i++)
+                md << " " << Name(r.measurements[i].variant) << " |";
+            md << "\n|";
+            for (std::size_t i = row; i < end; i++)
+                md << "---|";
+            md << "\n|";
+            for (std::size_t i = row; i < end; i++) {
+                const Measurement& m = r.measurements[i];
+                if (m.refused)
+                    md << " refused |";
+                else
+                    md << " <img src=\"" << ErrorMapPath(r.scene.name, m.variant)
+                       << "\" width=\"180\" alt=\"" << Name(m.variant) << "\"> |";
+            }
+            md << "\n";
+        }
     }
     md << "\n";
 }
@@ -369,84 +453,153 @@ std::string Join(const std::vector<std::string>& items) {
     return s;
 }
 
+// What one variant did over all the scenes.
+struct Summary {
+    Variant variant;
+    double cost = 0, cost_figure = 0, worst_cost = 0; // time / double/book
+    long worst = 0;                                   // most pixels wrong on one scene
+    std::vector<std::string> wrong_on, refuses;
+};
+
+Summary Summarize(const Variant& v, const std::vector<SceneResult>& results) {
+    Summary s{v, 0, 0, 0, 0, {}, {}};
+    std::vector<double> ratios;
+    for (const SceneResult& r : results) {
+        const Measurement& m = r.Of(v);
+        if (m.refused) {
+            s.refuses.push_back(r.scene.name);
+            continue;
+        }
+        const double ratio = m.median_ms / r.Of(kBookDouble).median_ms;
+        ratios.push_back(ratio);
+        s.worst_cost = std::max(s.worst_cost, ratio);
+        if (r.scene.name == "figure_2_10")
+            s.cost_figure = ratio;
+        if (m.differing > 0)
+            s.wrong_on.push_back(r.scene.name + " (" + std::to_string(m.differing) + ")");
+        s.worst = std::max(s.worst, m.differing);
+    }
+    s.cost = GeometricMean(ratios);
+    return s;
+}
+
+bool Contains(const std::vector<std::string>& items, const std::string& prefix) {
+    return std::any_of(items.begin(), items.end(),
+                       [&](const std::string& i) { return i.rfind(prefix + " ", 0) == 0; });
+}
+
+std::string Times(double ratio) {
+    return Format("%.2fx", ratio);
+}
+
 // What each variant costs, where it breaks, which to use when: sentences from the numbers.
 void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
-    const SceneResult* fig = nullptr;
-    for (const SceneResult& r : results)
-        if (r.scene.name == "figure_2_10")
-            fig = &r;
-
-    md << "## Conclusions\n\nDrawn from the tables above; the timings are medians on a "
-          "shared machine, so read ratios, not milliseconds.\n\n";
-
-    md << "**What each variant costs.** Time per frame relative to double/book, as the "
-          "geometric mean over the scenes each variant renders";
-    if (fig)
-        md << " (and on the Figure 2-10 scene alone)";
-    md << ":\n\n";
-    for (const Variant& v : AllVariants()) {
-        std::vector<double> ratios;
-        for (const SceneResult& r : results)
-            if (!r.Of(v).refused)
-                ratios.push_back(r.Of(v).median_ms / r.Of(kBookDouble).median_ms);
-        md << "- " << Name(v) << ": " << Format("%.2fx", GeometricMean(ratios));
-        if (fig && !fig->Of(v).refused)
-            md << " (" << Format("%.2fx", fig->Of(v).median_ms / fig->Of(kBookDouble).median_ms)
-               << ")";
-        md << "\n";
+    std::map<std::string, Summary> by;
+    for (const Variant& v : AllVariants())
+        by.emplace(Name(v), Summarize(v, results));
+    const Summary& book = by.at("double/book");
+    const Summary& stable = by.at("double/stable");
+    const Summary& exact = by.at("exact");
+    std::uint64_t settled = 0, pixels = 0;
+    for (const SceneResult& r : results) {
+        settled += r.exact_stats.pixels_settled_exactly;
+        pixels += r.exact_stats.pixels;
     }
 
-    md << "\n**Where each breaks.** Scenes on which the variant's image differs from the "
-          "exact one (pixels wrong), and scenes it refuses:\n\n";
+    md << "## Conclusions\n\nDrawn from the tables above (generated with them). The timings "
+          "are medians on a shared machine: read the ratios, not the milliseconds.\n\n";
+
+    md << "**What each variant costs.** Time per frame relative to double/book: the geometric "
+          "mean over the scenes the variant renders, on Figure 2-10 alone, and the worst "
+          "scene.\n\n| variant | mean | Figure 2-10 | worst |\n|---|---:|---:|---:|\n";
     for (const Variant& v : AllVariants()) {
+        const Summary& s = by.at(Name(v));
+        md << "| " << Name(v) << " | " << Times(s.cost) << " | " << Times(s.cost_figure) << " | "
+           << Times(s.worst_cost) << " |\n";
+    }
+
+    md << "\n**Where each breaks.** The scenes on which the variant's image differs from the "
+          "exact one (pixels wrong at the scene's size) and the scenes it refuses:\n\n";
+    for (const Variant& v : AllVariants()) {
+        const Summary& s = by.at(Name(v));
         if (v == kExact)
             continue;
-        std::vector<std::string> broken, refused;
-        long worst = 0;
-        for (const SceneResult& r : results) {
-            const Measurement& m = r.Of(v);
-            if (m.refused)
-                refused.push_back(r.scene.name);
-            else if (m.differing > 0)
-                broken.push_back(r.scene.name + " (" + std::to_string(m.differing) + ")");
-            if (!m.refused)
-                worst = std::max(worst, m.differing);
-        }
-        md << "- " << Name(v) << ": wrong on " << Join(broken);
-        if (!refused.empty())
-            md << "; refuses " << Join(refused);
+        md << "- " << Name(v) << ": wrong on " << Join(s.wrong_on);
+        if (!s.refuses.empty())
+            md << "; refuses " << Join(s.refuses);
         md << ".\n";
     }
 
-    // The recommendation follows the numbers: the cheapest variant that stays within a
-    // handful of pixels everywhere, and what the others buy.
     md << "\n**Which to use when.**\n\n";
-    long stable_worst = 0, book_worst = 0;
-    std::vector<std::string> book_breaks;
+    md << "- **double/book**, Listing 2-5 as printed, is the book's own arithmetic and its "
+          "image: on Figure 2-10 it "
+       << (book.wrong_on.empty() || !Contains(book.wrong_on, "figure_2_10")
+               ? "equals the exact image"
+               : "differs from the exact image")
+       << ". Keep it for scenes like the book's. It breaks "
+          "where the subtraction b*b - 4*a*c or -b + sqrt(disc) cancels (each scene's header "
+          "says why): worst "
+       << book.worst << " pixels on one scene.\n";
+    md << "- **double/stable** costs " << Times(stable.cost) << " of double/book ("
+       << Times(stable.cost_figure) << " on Figure 2-10) and is wrong on at most " << stable.worst
+       << (stable.worst == 1 ? " pixel" : " pixels") << " of any scene here, against double/book's "
+       << book.worst << ". ";
+    long exact_ties = 0, near_ties = 0, listed = 0, total = 0;
     for (const SceneResult& r : results) {
-        stable_worst = std::max(stable_worst, r.Of(kStableDouble).differing);
-        book_worst = std::max(book_worst, r.Of(kBookDouble).differing);
-        if (r.Of(kBookDouble).differing > r.Of(kStableDouble).differing)
-            book_breaks.push_back(r.scene.name);
+        const Measurement& m = r.Of(kStableDouble);
+        total += m.differing;
+        for (const auto& [x, y] : m.wrong) {
+            const NearestTie tie = Nearest(r.scene.scene, r.scene.size, r.scene.size, x, y);
+            listed++;
+            exact_ties += tie.gap == 0;
+            near_ties += tie.gap > 0 && tie.gap < kNearTie;
+        }
     }
-    md << "- double/book, Listing 2-5 as printed, is the book's image and the right choice "
-          "for scenes like the book's: on Figure 2-10 it "
-       << (fig && fig->Of(kBookDouble).differing == 0 ? "matches the exact image exactly"
-                                                      : "differs from the exact image")
-       << ". It is worse than double/stable on " << Join(book_breaks) << ", at worst " << book_worst
-       << " pixels wrong.\n";
-    md << "- double/stable is wrong on at most " << stable_worst
-       << " pixels of any scene here, the cheapest variant that is (nearly) right everywhere; "
-          "use it whenever spheres are far or small compared with their distance, or the "
-          "camera is near a surface.\n";
-    md << "- float saves memory, not time here (scalar code), and its 24-bit significand "
-          "fails wherever the scene's magnitudes span more than a few digits; the stable "
-          "quadratic repairs the discriminant but not c = <CO, CO> - r^2, which cancels "
-          "when the camera is near a large sphere.\n";
-    md << "- long double buys 11 more bits at x87 speed; with the book formula it still "
-          "breaks where the cancellation outgrows those bits.\n";
-    md << "- exact is the reference: every pixel right by construction, at the cost above; "
-          "use it to check the others, or when a single wrong pixel matters.\n";
+    const bool all_ties = total > 0 && listed == total && exact_ties + near_ties == total;
+    if (total == 0)
+        md << "It gets every pixel of every scene right.\n";
+    else
+        md << "Of its wrong pixels, listed under their scenes, " << exact_ties
+           << (exact_ties == 1 ? " is an exact tie" : " are exact ties")
+           << " of TraceRay's rules (a sphere met at exactly t = t_min, or touched) and "
+           << near_ties << (near_ties == 1 ? " is a near-tie" : " are near-ties")
+           << " (closer than double's resolution, 2^-52 relative): decisions that any rounding "
+              "makes by "
+              "chance.\n";
+    md << "- **exact** is right on every pixel by construction and costs " << Times(exact.cost)
+       << " of double/book (" << Times(exact.cost_figure) << " on Figure 2-10, "
+       << Times(exact.worst_cost) << " at worst): its filter decided all but " << settled
+       << " of the " << pixels << " pixels of this study in double, and GMP settled those. ";
+    if (exact.cost <= stable.cost)
+        md << "On these scenes it is no dearer than double/stable, so when the image must be "
+              "right, use exact; its price rises only with the number of near-ties the filter "
+              "must hand to GMP.\n";
+    else
+        md << "It is dearer than double/stable"
+           << (all_ties ? ", whose few wrong pixels are all ties or near-ties" : "")
+           << "; use exact when every pixel must be right, or to check another variant.\n";
+    const Summary& fbook = by.at("float/book");
+    const Summary& fstable = by.at("float/stable");
+    md << "- **float** costs " << Times(fbook.cost) << " (book) and " << Times(fstable.cost)
+       << " (stable) of double/book: "
+       << (fbook.cost < 0.9 ? "somewhat faster, " : "no real saving in this scalar code, ")
+       << "for a 24-bit significand. float/book is wrong on " << fbook.wrong_on.size() << " and "
+       << "float/stable on " << fstable.wrong_on.size() << " of the "
+       << results.size() - fbook.refuses.size() << " scenes float renders; it refuses "
+       << Join(fbook.refuses) << ", whose magnitudes fall outside its range.";
+    if (Contains(fstable.wrong_on, "giant_ground"))
+        md << " The stable quadratic cannot save float on giant_ground: there c = <CO, CO> - r^2 "
+              "cancels before any root is taken.";
+    md << "\n";
+    const Summary& lbook = by.at("long-double/book");
+    const Summary& lstable = by.at("long-double/stable");
+    md << "- **long double** (x87, 64-bit significand) costs " << Times(lbook.cost)
+       << " (book) and " << Times(lstable.cost)
+       << " (stable): 11 more bits than double, paid for in x87 code. long-double/book is wrong "
+          "on "
+       << Join(lbook.wrong_on) << "; long-double/stable on " << Join(lstable.wrong_on)
+       << ". Against double/book's " << book.wrong_on.size()
+       << " scenes, it postpones the book formula's breakdown; it does not remove it.\n";
 }
 
 void Targets(std::ostream& md, const SceneResult* fig, const std::vector<SceneResult>& results) {

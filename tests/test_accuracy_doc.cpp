@@ -1,0 +1,182 @@
+// docs/accuracy.md, written by bench/accuracy_study: every pixel count it prints
+// must be what the code renders now (its timings are not checked).
+
+#include "exact_render.h"
+#include "scene_file.h"
+#include "variant.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace cgfs;
+
+namespace {
+
+const std::string kDoc = CGFS_SOURCE_DIR "/docs/accuracy.md";
+const std::string kExtremeDir = CGFS_SOURCE_DIR "/chapter02_basic/scenes/extreme";
+const std::string kCountColumn = "pixels differing from exact";
+
+// A count as the page prints it: a number of pixels, or "refused".
+struct Count {
+    std::optional<long> pixels; // empty: refused
+    int line;
+};
+
+struct Section {
+    std::string scene;
+    int size = 0;
+    std::map<std::string, Count> counts; // by Name(variant)
+};
+
+struct Page {
+    std::vector<Section> sections;                                   // "### scene, N x N" tables
+    std::map<std::string, std::map<std::string, Count>> at_a_glance; // scene -> variant -> count
+};
+
+std::vector<std::string> Cells(const std::string& row) {
+    std::vector<std::string> cells;
+    std::stringstream in(row);
+    std::string cell;
+    std::getline(in, cell, '|'); // before the first '|'
+    while (std::getline(in, cell, '|')) {
+        const auto first = cell.find_first_not_of(' ');
+        const auto last = cell.find_last_not_of(' ');
+        cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+    }
+    return cells;
+}
+
+Count ParseCount(const std::string& cell, int line) {
+    if (cell == "refused")
+        return {std::nullopt, line};
+    REQUIRE_MESSAGE(std::regex_match(cell, std::regex("[0-9]+")),
+                    "docs/accuracy.md:" << line << ": not a pixel count: '" << cell << "'");
+    return {std::stol(cell), line};
+}
+
+bool IsVariantName(const std::string& name) {
+    for (const Variant& v : AllVariants())
+        if (Name(v) == name)
+            return true;
+    return false;
+}
+
+Page ParsePage() {
+    std::ifstream in(kDoc);
+    REQUIRE_MESSAGE(in, kDoc << " is missing; regenerate it (see bench/accuracy_study.cpp)");
+    Page page;
+    const std::regex heading(R"(### ([A-Za-z0-9_]+), ([0-9]+) x ([0-9]+))");
+    const std::regex glance_row(R"(\| \[([A-Za-z0-9_]+)\]\(#[^)]*\) \|.*)");
+    std::vector<std::string> glance_columns;
+    std::size_t count_column = 0, columns = 0; // of the current section's table
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        number++;
+        std::smatch m;
+        if (std::regex_match(line, m, heading)) {
+            page.sections.push_back({m[1], std::stoi(m[2]), {}});
+        } else if (line.rfind("| scene |", 0) == 0) {
+            glance_columns = Cells(line);
+        } else if (std::regex_match(line, m, glance_row)) {
+            const std::vector<std::string> cells = Cells(line);
+            REQUIRE(cells.size() == glance_columns.size());
+            for (std::size_t i = 1; i < cells.size(); i++)
+                page.at_a_glance[m[1]][glance_columns[i]] = ParseCount(cells[i], number);
+        } else if (!page.sections.empty() && line.rfind("| variant |", 0) == 0) {
+            const std::vector<std::string> header = Cells(line);
+            const auto column = std::find(header.begin(), header.end(), kCountColumn);
+            // Other tables (the conclusions' costs) have no counts; the coverage test
+            // notices a section whose counts went missing.
+            count_column = std::size_t(column - header.begin());
+            columns = column == header.end() ? 0 : header.size();
+        } else if (!page.sections.empty() && line.rfind("| ", 0) == 0) {
+            const std::vector<std::string> cells = Cells(line);
+            if (cells.size() == columns && IsVariantName(cells[0]))
+                page.sections.back().counts[cells[0]] = ParseCount(cells[count_column], number);
+        }
+    }
+    return page;
+}
+
+Scene SceneNamed(const std::string& name) {
+    if (name == "figure_2_10")
+        return Figure2_10Scene();
+    return LoadSceneFile(kExtremeDir + "/" + name + ".scene");
+}
+
+std::string Show(const std::optional<long>& pixels) {
+    return pixels ? std::to_string(*pixels) : "refused";
+}
+
+long Differing(const Canvas& a, const Canvas& b) {
+    long n = 0;
+    for (std::size_t i = 0; i < a.Pixels().size(); i++)
+        n += !(a.Pixels()[i] == b.Pixels()[i]);
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("docs/accuracy.md covers every scene and every variant") {
+    const Page page = ParsePage();
+    std::vector<std::string> expected = {"figure_2_10"};
+    for (const auto& entry : std::filesystem::directory_iterator(kExtremeDir))
+        if (entry.path().extension() == ".scene")
+            expected.push_back(entry.path().stem().string());
+    for (const std::string& scene : expected) {
+        CAPTURE(scene);
+        const Section* section = nullptr;
+        for (const Section& s : page.sections)
+            if (s.scene == scene)
+                section = &s;
+        REQUIRE(section != nullptr);
+        CHECK(page.at_a_glance.count(scene) == 1);
+        for (const Variant& v : AllVariants()) {
+            CAPTURE(Name(v));
+            CHECK(section->counts.count(Name(v)) == 1);
+            REQUIRE(page.at_a_glance.count(scene) == 1);
+            CHECK(page.at_a_glance.at(scene).count(Name(v)) == 1);
+        }
+    }
+    CHECK(page.sections.size() == expected.size());
+}
+
+TEST_SUITE("slow") {
+    TEST_CASE("docs/accuracy.md: every pixel count is what the code renders now") {
+        const Page page = ParsePage();
+        REQUIRE(!page.sections.empty());
+        for (const Section& section : page.sections) {
+            CAPTURE(section.scene);
+            CAPTURE(section.size);
+            const Scene scene = SceneNamed(section.scene);
+            Canvas exact(section.size, section.size);
+            RenderExact(scene, exact);
+            for (const Variant& variant : AllVariants()) {
+                CAPTURE(Name(variant));
+                const auto row = section.counts.find(Name(variant));
+                REQUIRE(row != section.counts.end());
+                CAPTURE(row->second.line);
+                std::optional<long> now;
+                if (!CheckRange(variant, scene)) {
+                    Canvas canvas(section.size, section.size);
+                    RenderVariant(variant, scene, canvas);
+                    now = Differing(canvas, exact);
+                }
+                CHECK(Show(row->second.pixels) == Show(now));
+                // The table at a glance prints the same count.
+                CHECK(Show(page.at_a_glance.at(section.scene).at(Name(variant)).pixels) ==
+                      Show(now));
+            }
+        }
+    }
+}
