@@ -1,6 +1,7 @@
 // --precision: book in double is the demo's arithmetic bit for bit, no FMA,
 // each precision's stated range (docs/precision.md) and RenderVariant.
 
+#include "app.h"
 #include "canvas_to_viewport.h"
 #include "image_file.h"
 #include "intersect_ray_sphere.h"
@@ -14,9 +15,13 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
+#include <unistd.h>
 
 using namespace cgfs;
 
@@ -332,4 +337,32 @@ TEST_CASE("RenderVariant: the quadratic chosen is the one that runs") {
     CHECK(DifferingPixels(book, direct) == 0);
     CHECK(DifferingPixels(book, reference) > 100);
     CHECK(DifferingPixels(stable, reference) <= 4);
+}
+
+TEST_CASE("--precision float: a scene outside its range exits 2, names the value, writes nothing") {
+    namespace fs = std::filesystem;
+    const fs::path dir =
+        fs::temp_directory_path() / ("cgfs-precision-test-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string scene = (dir / "tiny.scene").string(), out = (dir / "out.png").string();
+    std::ofstream(scene) << "viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                            "sphere { center = (0, 0, 3) radius = 1e-25 color = (255, 0, 0) }\n";
+    auto run = [&](std::vector<std::string> args, std::string& err) {
+        std::ostringstream o, e;
+        const int status = RunChapter02(args, o, e, [](const auto&...) { return 0; });
+        err = e.str();
+        return status;
+    };
+    std::string err;
+    CHECK(run({scene, "--precision", "float", "-o", out}, err) == 2);
+    CHECK(err == scene + ": error: sphere 1 radius 1e-25 is outside the range of --precision "
+                         "float, magnitudes [1e-07, 1e+09]; --precision double holds this scene\n");
+    CHECK(run({scene, "--precision", "float", "--probe", "0,0"}, err) == 2);
+    CHECK_FALSE(fs::exists(out));
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+    // The precision the message names renders it.
+    CHECK(run({scene, "--precision", "double", "--quadratic", "stable", "-o", out}, err) == 0);
+    CHECK(fs::exists(out));
+    fs::remove_all(dir);
 }
