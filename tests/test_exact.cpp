@@ -283,6 +283,10 @@ TEST_CASE("exact: the camera inside a sphere, spheres behind the camera") {
     CHECK(down.t == 2.4L); // c = 0, so t1 = -b / a = 2 <C, D> / <D, D> = 3 / (5/4)
     // The green sphere behind the camera is never seen, however it is looked at.
     const Scene behind = With({{{0, 0, -5}, 1, kGreen}, {{1, 2, -3}, 2, kGreen}});
+    const ExactTrace none = TraceRayExact(behind, 32, 32, 0, 0);
+    CHECK(none.sphere == -1);
+    CHECK(none.t == kInf);
+    CHECK(none.color == kGray);
     Canvas canvas(32, 32);
     RenderExact(behind, canvas);
     for (const Color& c : canvas.Pixels())
