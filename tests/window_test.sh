@@ -5,7 +5,7 @@
 set -euo pipefail
 bin=$(realpath "$1")
 # An extreme scene whose variants render differently (docs/accuracy.md).
-scene=$(realpath "$(dirname "$0")/../chapter02_basic/scenes/extreme/telephoto_1e4.scene")
+scene=$(realpath "$(dirname "$0")/../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
 for tool in xvfb-run xdotool import compare; do
     command -v "$tool" >/dev/null || { echo "window test needs $tool (.ci/install-deps)"; exit 1; }
 done
@@ -90,15 +90,20 @@ INSIDE
 
 cat >>inside.sh <<'INSIDE'
 
-# Live controls on an extreme scene: P and F re-render with the next variant,
-# the title names it, and the pixel under the mouse is probed.
+# Live controls on an extreme scene: F and P re-render with the next variant,
+# the title names it, and the pixel under the mouse is probed. On this scene
+# the book's formula in double is visibly wrong and float is refused.
 scene=$2
 size=200x200
-"$bin" "$scene" --size $size --precision float -o float.png
-"$bin" "$scene" --size $size --precision double -o double.png
-"$bin" "$scene" --size $size --precision double --quadratic stable -o double_stable.png
-[ "$(compare -metric AE float.png double.png null: 2>&1 || true)" != 0 ] \
-    || fail "float and double render $scene alike: the test could not see a switch"
+render() { "$bin" "$scene" --size $size "$@"; }
+render --precision double -o double_book.png
+render --precision double --quadratic stable -o double_stable.png
+render --precision long-double --quadratic stable -o long_double_stable.png
+render --precision exact -o exact.png
+[ "$(compare -metric AE double_book.png double_stable.png null: 2>&1 || true)" != 0 ] \
+    || fail "book and stable render $scene alike: the test could not see a switch"
+status=0; render --precision float -o float.png 2>/dev/null || status=$?
+[ "$status" = 2 ] || fail "float was not refused on $scene (status $status)"
 
 title_has() {
     local wid=$1 want=$2
@@ -109,20 +114,25 @@ title_has() {
     fail "title '$(xdotool getwindowname "$wid")' lacks '$want'"
 }
 
-"$bin" "$scene" --size $size --precision float >out.txt 2>err.txt &
+# Presses a key, then waits for the window to show the image and the title to name the variant.
+press() {
+    xdotool key "$1"
+    wait_for_image "$wid" "$2"
+    title_has "$wid" "| $3 "
+    echo "$1 switched to $3 and the window shows its render"
+}
+
+render >out.txt 2>err.txt &
 pid=$!
 wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
-wait_for_image "$wid" float.png
-title_has "$wid" "| float/book "
-xdotool windowfocus --sync "$wid"
-xdotool key p
-wait_for_image "$wid" double.png
+wait_for_image "$wid" double_book.png
 title_has "$wid" "| double/book "
-echo "P switched float/book to double/book and the window shows its render"
-xdotool key f
-wait_for_image "$wid" double_stable.png
-title_has "$wid" "| double/stable "
-echo "F switched to double/stable and the window shows its render"
+xdotool windowfocus --sync "$wid"
+press f double_stable.png double/stable
+press p long_double_stable.png long-double/stable
+press p exact.png exact
+press p double_stable.png double/stable # float cannot hold the scene: skipped
+press f double_book.png double/book
 xdotool mousemove --window "$wid" 100 40
 title_has "$wid" "| C = (0, 59): "
 echo "the title probes the pixel under the mouse: $(xdotool getwindowname "$wid")"
