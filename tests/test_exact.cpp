@@ -135,6 +135,42 @@ TEST_CASE("exact: t rounded to the nearest long double") {
     CHECK(RoundToLongDouble(root(mpq_class(mpz_class(1) << 200), 1, 0, 1)) == std::ldexp(one, 200));
 }
 
+TEST_CASE("exact: TraceRayExact's t is the true root rounded to nearest, its sphere the image's") {
+    // Checked from the book's quadratic alone: a t^2 + b t + c changes sign (or is 0)
+    // between the midpoints to t's neighbours, so the root is within half an ulp.
+    const Scene scene = Figure2_10Scene();
+    Canvas canvas(600, 600);
+    RenderExact(scene, canvas);
+    auto rational = [](long double v) -> mpq_class { // a 64-bit significand is two doubles exactly
+        const double high = static_cast<double>(v);
+        return mpq_class(high) + mpq_class(static_cast<double>(v - high));
+    };
+    int hits = 0;
+    for (int x = -300; x < 300; x += 23)
+        for (int y = -300; y < 300; y += 19) {
+            CAPTURE(x);
+            CAPTURE(y);
+            const ExactTrace trace = TraceRayExact(scene, 600, 600, x, y);
+            REQUIRE(trace.color == canvas.At(ScreenX(600, x), ScreenY(600, y)));
+            if (trace.sphere < 0)
+                continue;
+            ++hits;
+            const Sphere& sphere = scene.spheres[static_cast<std::size_t>(trace.sphere)];
+            const mpq_class D[3] = {mpq_class(x) / 600, mpq_class(y) / 600, 1};
+            const mpq_class C[3] = {sphere.center.x, sphere.center.y, sphere.center.z};
+            const mpq_class a = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
+            const mpq_class b = -2 * (C[0] * D[0] + C[1] * D[1] + C[2] * D[2]);
+            const mpq_class c = C[0] * C[0] + C[1] * C[1] + C[2] * C[2] - 1;
+            auto f = [&](const mpq_class& t) -> mpq_class { return a * t * t + b * t + c; };
+            const long double t = trace.t;
+            const mpq_class below = (rational(t) + rational(std::nextafter(t, 0.0L))) / 2;
+            const mpq_class above = (rational(t) + rational(std::nextafter(t, kInf))) / 2;
+            CHECK(sgn(f(below)) * sgn(f(above)) <= 0);
+            CHECK(t >= 1);
+        }
+    CHECK(hits > 50);
+}
+
 TEST_CASE("exact: rays exactly tangent are hits (disc = 0)") {
     SUBCASE("the Figure 2-10 scene at 600 x 600 has five tangent pixels, all red") {
         const Scene scene = Figure2_10Scene();
