@@ -307,7 +307,9 @@ TEST_CASE("RenderVariant: every variant renders Figure 2-11 but for exact tangen
                 const int x = Sx - 300, y = 299 - Sy;
                 bool tangent = false;
                 for (const Sphere& s : scene.spheres) {
-                    const mpq_class D[3] = {mpq_class(x, 600), mpq_class(y, 600), 1};
+                    mpq_class D[3] = {mpq_class(x, 600), mpq_class(y, 600), 1};
+                    D[0].canonicalize();
+                    D[1].canonicalize();
                     const mpq_class CO[3] = {-s.center.x, -s.center.y, -s.center.z};
                     const mpq_class a = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
                     const mpq_class b = 2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]);

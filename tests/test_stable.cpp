@@ -499,13 +499,26 @@ template <typename T> void Property(std::uint64_t seed, int n) {
 } // namespace
 
 TEST_CASE("property: no NaN, no spurious hit or miss within float's stated range") {
-    Property<float>(101, 20000);
+    Property<float>(101, 4000);
 }
 
 TEST_CASE("property: no NaN, no spurious hit or miss within double's stated range") {
-    Property<double>(102, 20000);
+    Property<double>(102, 4000);
 }
 
 TEST_CASE("property: no NaN, no spurious hit or miss within long double's stated range") {
-    Property<long double>(103, 10000);
+    Property<long double>(103, 2000);
+}
+
+// Ten times as many cases, outside the sanitizer pass.
+TEST_SUITE("slow") {
+    TEST_CASE("property, 40000 cases: no NaN, no spurious hit or miss within float's range") {
+        Property<float>(201, 40000);
+    }
+    TEST_CASE("property, 40000 cases: no NaN, no spurious hit or miss within double's range") {
+        Property<double>(202, 40000);
+    }
+    TEST_CASE("property, 20000 cases: no NaN, no spurious hit or miss within long double's range") {
+        Property<long double>(203, 20000);
+    }
 }
