@@ -14,7 +14,6 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -121,17 +120,79 @@ bool HeadingIsFor(const std::string& heading, const std::string& label) {
            !std::isdigit(static_cast<unsigned char>(heading[label.size()]));
 }
 
+// A Markdown link [text](target#fragment) on one line, and where it ends.
+struct Link {
+    std::string text, target, fragment;
+    std::size_t end;
+};
+
+std::vector<Link> LinksOf(const std::string& line) {
+    std::vector<Link> links;
+    for (std::size_t from = 0;;) {
+        const std::size_t mid = line.find("](", from);
+        if (mid == std::string::npos)
+            return links;
+        const std::size_t open = line.rfind('[', mid), close = line.find(')', mid + 2);
+        if (open == std::string::npos || close == std::string::npos) {
+            from = mid + 2;
+            continue;
+        }
+        const std::string destination = line.substr(mid + 2, close - mid - 2);
+        const std::size_t hash = destination.find('#');
+        links.push_back({line.substr(open + 1, mid - open - 1), destination.substr(0, hash),
+                         hash == std::string::npos ? "" : destination.substr(hash), close + 1});
+        from = close + 1;
+    }
+}
+
+// "#L12" or "#L12-L14" as (12, 12) or (12, 14); nothing for any other fragment.
+std::optional<std::pair<int, int>> LineRange(const std::string& fragment) {
+    auto number = [&](std::size_t& at) -> std::optional<int> {
+        if (at + 1 >= fragment.size() || fragment[at] != 'L' ||
+            !std::isdigit(static_cast<unsigned char>(fragment[at + 1])))
+            return std::nullopt;
+        int n = 0;
+        for (++at; at < fragment.size() && std::isdigit(static_cast<unsigned char>(fragment[at])) &&
+                   n < 1000000;
+             ++at)
+            n = n * 10 + (fragment[at] - '0');
+        return n;
+    };
+    std::size_t at = 1;
+    if (fragment.empty() || fragment[0] != '#')
+        return std::nullopt;
+    const std::optional<int> first = number(at);
+    if (!first)
+        return std::nullopt;
+    if (at == fragment.size())
+        return std::pair{*first, *first};
+    if (fragment[at] != '-')
+        return std::nullopt;
+    ++at;
+    const std::optional<int> last = number(at);
+    if (!last || at != fragment.size())
+        return std::nullopt;
+    return std::pair{*first, *last};
+}
+
+// The first `code span` after position `at`, when only spaces come before it.
+std::optional<std::string> CodeSpanAfter(const std::string& line, std::size_t at) {
+    at = line.find_first_not_of(' ', at);
+    if (at == std::string::npos || line[at] != '`')
+        return std::nullopt;
+    const std::size_t close = line.find('`', at + 1);
+    if (close == std::string::npos || close == at + 1)
+        return std::nullopt;
+    return line.substr(at + 1, close - at - 1);
+}
+
 // Every problem with the map `doc` (docs/chapter02.md's lines), one message each.
 std::vector<std::string> CheckMap(const Lines& doc, const ReadFn& read) {
     std::vector<std::string> errors;
     auto error = [&](int doc_line, const std::string& what) {
         errors.push_back("docs/chapter02.md:" + std::to_string(doc_line) + ": " + what);
     };
-
-    const std::regex heading_re(R"(^#{1,6} (.*)$)");
-    const std::regex code_re(R"(\[([^\]]*)\]\(\.\./([^)#\s]+)#L(\d+)(?:-L(\d+))?\))");
-    const std::regex test_re(R"re(\[`TEST_CASE\("([^"]+)"\)`\]\(\.\./([^)#\s]+)#L(\d+)\))re");
-    const std::regex link_re(R"(\]\(([^)#\s]+)(#[^)\s]*)?\))");
+    const std::string test_open = "`TEST_CASE(\"", test_close = "\")`";
 
     std::vector<Heading> headings;
     // Per doc line: how many code and test citations it holds.
@@ -139,79 +200,66 @@ std::vector<std::string> CheckMap(const Lines& doc, const ReadFn& read) {
 
     for (int n = 1; n <= static_cast<int>(doc.size()); ++n) {
         const std::string& line = doc[static_cast<std::size_t>(n - 1)];
-        std::smatch m;
-        if (std::regex_match(line, m, heading_re))
-            headings.push_back({n, m[1]});
+        const std::size_t hashes = line.find_first_not_of('#');
+        if (hashes >= 1 && hashes <= 6 && hashes != std::string::npos && line[hashes] == ' ')
+            headings.push_back({n, line.substr(hashes + 1)});
 
-        for (auto it = std::sregex_iterator(line.begin(), line.end(), link_re);
-             it != std::sregex_iterator(); ++it) {
-            const std::string target = (*it)[1];
-            if (target.rfind("http", 0) == 0 || target.rfind("mailto:", 0) == 0)
-                continue;
-            const std::string relative = (fs::path("docs") / target).lexically_normal().string();
-            if (!read(relative))
-                error(n, "links to " + relative + ", which does not exist");
-        }
-
-        for (auto it = std::sregex_iterator(line.begin(), line.end(), test_re);
-             it != std::sregex_iterator(); ++it) {
-            const std::smatch& t = *it;
-            ++tests_at[static_cast<std::size_t>(n)];
-            const std::string name = t[1], path = t[2];
-            const int at = std::stoi(t[3]);
-            const std::string wanted = "TEST_CASE(\"" + name + "\")";
+        for (const Link& link : LinksOf(line)) {
+            if (link.target.empty() || link.target.rfind("http", 0) == 0 ||
+                link.target.rfind("mailto:", 0) == 0)
+                continue; // within this page, or outside the repository
+            const std::string path =
+                (fs::path("docs") / link.target).lexically_normal().generic_string();
             const std::optional<Lines> file = read(path);
-            if (!file)
-                continue; // reported as a missing link above
-            if (at < 1 || at > static_cast<int>(file->size()) ||
-                (*file)[static_cast<std::size_t>(at - 1)].find(wanted) == std::string::npos) {
-                std::string where = "no such test in " + path;
-                for (std::size_t k = 0; k < file->size(); ++k)
-                    if ((*file)[k].find(wanted) != std::string::npos)
-                        where = "it is at " + path + "#L" + std::to_string(k + 1);
-                error(n, "cites " + wanted + " at " + path + "#L" + std::to_string(at) + ", but " +
-                             where);
+            if (!file) {
+                error(n, "links to " + path + ", which does not exist");
+                continue;
             }
-        }
+            const std::optional<std::pair<int, int>> lines = LineRange(link.fragment);
+            if (!lines)
+                continue; // a whole file
+            const auto [first, last] = *lines;
+            const std::string range = path + link.fragment;
 
-        for (auto it = std::sregex_iterator(line.begin(), line.end(), code_re);
-             it != std::sregex_iterator(); ++it) {
-            const std::smatch& c = *it;
-            const std::string text = c[1], path = c[2];
-            if (path.rfind("tests/", 0) == 0 && text.rfind("`TEST_CASE(", 0) == 0)
-                continue; // a test citation, checked above
+            if (link.text.size() > test_open.size() + test_close.size() &&
+                link.text.rfind(test_open, 0) == 0 &&
+                link.text.compare(link.text.size() - test_close.size(), test_close.size(),
+                                  test_close) == 0) {
+                ++tests_at[static_cast<std::size_t>(n)];
+                const std::string wanted = link.text.substr(1, link.text.size() - 2);
+                if (first != last || first < 1 || first > static_cast<int>(file->size()) ||
+                    (*file)[static_cast<std::size_t>(first - 1)].find(wanted) ==
+                        std::string::npos) {
+                    std::string where = "no such test in " + path;
+                    for (std::size_t k = 0; k < file->size(); ++k)
+                        if ((*file)[k].find(wanted) != std::string::npos)
+                            where = "it is at " + path + "#L" + std::to_string(k + 1);
+                    error(n, "cites " + wanted + " at " + range + ", but " + where);
+                }
+                continue;
+            }
+
             ++code_at[static_cast<std::size_t>(n)];
-            const int first = std::stoi(c[3]);
-            const int last = c[4].matched ? std::stoi(c[4]) : first;
-            const std::string range = path + "#L" + std::to_string(first) +
-                                      (c[4].matched ? "-L" + std::to_string(last) : "");
-            if (text != range)
-                error(n, "link text '" + text + "' does not name its target " + range);
-            // The anchor: the code span right after the link.
-            const std::string rest =
-                line.substr(static_cast<std::size_t>(c.position(0) + c.length(0)));
-            std::smatch a;
-            if (!std::regex_search(rest, a, std::regex(R"(^\s*`([^`]+)`)"))) {
+            if (link.text != range)
+                error(n, "link text '" + link.text + "' does not name its target " + range);
+            const std::optional<std::string> anchor = CodeSpanAfter(line, link.end);
+            if (!anchor) {
                 error(n,
                       range + " names no symbol or marker: write it in `backticks` after the link");
                 continue;
             }
-            const std::string anchor = a[1];
-            const std::optional<Lines> file = read(path);
-            if (!file)
-                continue; // reported as a missing link above
             if (first < 1 || last < first || last > static_cast<int>(file->size())) {
                 error(n, range + " is not a range of lines of " + path);
                 continue;
             }
-            if ((*file)[static_cast<std::size_t>(first - 1)].find(anchor) == std::string::npos) {
+            if ((*file)[static_cast<std::size_t>(first - 1)].find(*anchor) == std::string::npos) {
                 std::string where = "it is on no line of " + path;
                 for (std::size_t k = 0; k < file->size(); ++k)
-                    if ((*file)[k].find(anchor) != std::string::npos) {
+                    if ((*file)[k].find(*anchor) != std::string::npos) {
                         where = "it is now on line " + std::to_string(k + 1);
                         break;
                     }
-                error(n, range + " does not start at `" + anchor + "`: " + where);
+                error(n, range + " does not start at `" + *anchor + "`: " + where);
                 continue;
             }
             const std::vector<int> ends = ConstructEnds(*file, first);
@@ -219,7 +267,7 @@ std::vector<std::string> CheckMap(const Lines& doc, const ReadFn& read) {
                 std::string valid;
                 for (int e : ends)
                     valid += (valid.empty() ? "" : ", ") + std::to_string(e);
-                error(n, range + " (`" + anchor +
+                error(n, range + " (`" + *anchor +
                              "`) does not end where its code ends; it may end at line " +
                              (valid.empty() ? std::string("none") : valid));
             }
@@ -380,15 +428,18 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
     // Each "<!-- chapter02_basic ARGS -->" line is followed by a ``` block of its output.
     const std::optional<Lines> doc = ReadSourceFile("docs/chapter02.md");
     REQUIRE(doc);
-    const std::regex run_re(R"(^<!-- chapter02_basic (.*) -->$)");
+    const std::string open = "<!-- chapter02_basic ", close = " -->";
     int quoted = 0;
     for (std::size_t n = 0; n < doc->size(); ++n) {
-        std::smatch m;
-        if (!std::regex_match((*doc)[n], m, run_re))
+        const std::string& line = (*doc)[n];
+        if (line.size() <= open.size() + close.size() || line.rfind(open, 0) != 0 ||
+            line.compare(line.size() - close.size(), close.size(), close) != 0)
             continue;
         ++quoted;
+        const std::string command =
+            line.substr(open.size(), line.size() - open.size() - close.size());
         std::vector<std::string> args;
-        std::istringstream words(m[1].str());
+        std::istringstream words(command);
         for (std::string w; words >> w;)
             args.push_back(w);
         REQUIRE(n + 1 < doc->size());
@@ -401,11 +452,11 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
         const int status = cgfs::RunChapter02(args, out, err,
                                               [](const cgfs::Scene&, const cgfs::Options&,
                                                  const cgfs::Canvas&, double) { return 99; });
-        CHECK_MESSAGE(status == 0, m[1].str() << ": " << err.str());
-        CHECK_MESSAGE(out.str() == quoted_text,
-                      "docs/chapter02.md:" << n + 1 << ": chapter02_basic " << m[1].str()
-                                           << " now prints\n"
-                                           << out.str());
+        CHECK_MESSAGE(status == 0, command << ": " << err.str());
+        CHECK_MESSAGE(out.str() == quoted_text, "docs/chapter02.md:" << n + 1
+                                                                     << ": chapter02_basic "
+                                                                     << command << " now prints\n"
+                                                                     << out.str());
         n = k;
     }
     CHECK(quoted >= 1);
