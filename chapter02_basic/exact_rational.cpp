@@ -121,6 +121,8 @@ void CheckExactScene(const Scene& scene) {
 
 ExactScene::ExactScene(const Scene& scene, int Cw, int Ch) {
     CheckExactScene(scene);
+    if (Cw < 1 || Ch < 1)
+        throw std::invalid_argument("canvas size must be at least 1 x 1");
     Vw_over_Cw_ = mpq_class(scene.Vw) / Cw;
     Vh_over_Ch_ = mpq_class(scene.Vh) / Ch;
     d_ = scene.d;

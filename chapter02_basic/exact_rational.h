@@ -29,7 +29,8 @@ long double RoundToLongDouble(const ExactRoot& root);
 // The scene's numbers and the canvas's ray steps Vw / Cw, Vh / Ch as rationals.
 class ExactScene {
   public:
-    // Throws std::invalid_argument for a non-finite value or d <= 0 (then a = 0 can happen).
+    // Throws std::invalid_argument for a non-finite value, d <= 0 (then a = 0 can
+    // happen) or a canvas smaller than 1 x 1.
     ExactScene(const Scene& scene, int Cw, int Ch);
 
     // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,

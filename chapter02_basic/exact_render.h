@@ -25,6 +25,7 @@ void RenderExactUnfiltered(const Scene& scene, Canvas& canvas);
 
 // One pixel: the index of the sphere TraceRay would truly choose (-1: background),
 // its t rounded to the nearest long double (inf when none), and the color.
+// Throws std::invalid_argument as RenderExact does, and for Cw or Ch below 1.
 struct ExactTrace {
     int sphere = -1;
     long double t = 0;

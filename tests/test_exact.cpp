@@ -340,6 +340,7 @@ TEST_CASE("exact: bad scenes are refused, out-of-range scenes are settled exactl
     CHECK_THROWS_AS(RenderExactUnfiltered(inf, canvas), std::invalid_argument);
     Scene flat = Figure2_10Scene();
     flat.d = 0;
+    CHECK_THROWS_AS(TraceRayExact(Figure2_10Scene(), 0, 8, 0, 0), std::invalid_argument);
     CHECK_THROWS_WITH_AS(TraceRayExact(flat, 8, 8, 0, 0),
                          "the exact image needs projection_plane_d > 0", std::invalid_argument);
 
