@@ -96,7 +96,8 @@ TEST_CASE("book in double: Listing 2-5 bit for bit as the demo computes it") {
         const Vec3<double> o(O[0], O[1], O[2]), d(D[0], D[1], D[2]);
         const DemoValues demo = DemoIntersectRaySphere(O, D, C, r);
         const RaySphereQuadratic<double> abc = RayMeetsSphere(o, d, sphere);
-        const auto [t1, t2] = IntersectRaySphere(o, d, sphere);
+        const std::pair<double, double> roots = IntersectRaySphere(o, d, sphere);
+        const double t1 = roots.first, t2 = roots.second;
         cases++;
         hits += demo.discriminant >= 0;
         nans += std::isnan(demo.t1);
