@@ -1,5 +1,7 @@
 #include "exact_filter.h"
 
+#include <gmpxx.h>
+
 #include <cfenv>
 #include <cfloat>
 #include <cmath>
@@ -66,9 +68,11 @@ ExactFilter::ExactFilter(const Scene& scene, int Cw, int Ch)
         f.abs_cy = std::fabs(f.cy);
         f.abs_cz = std::fabs(f.cz);
         f.r2 = s.radius * s.radius;
-        const double CC = (f.cx * f.cx + f.cy * f.cy) + f.cz * f.cz;
-        f.c = CC - f.r2;
-        f.abs_c = CC + f.r2;
+        // c = <C, C> - r^2 once per sphere in rationals, truncated: within 2u of c, so
+        // a camera on or near the surface (c ~ 0) costs the bound nothing.
+        const mpq_class cx(f.cx), cy(f.cy), cz(f.cz), r(s.radius);
+        f.c = mpq_class(cx * cx + cy * cy + cz * cz - r * r).get_d();
+        f.abs_c = std::fabs(f.c);
         spheres_.push_back(f);
     }
 }
@@ -115,7 +119,7 @@ int ExactFilter::Trace(int x, int y) const {
         const FilterSphere& f = spheres_[i];
         const double beta = (f.cx * Dx + f.cy * Dy) + f.cz * Dz; // k = 5
         const double abs_beta = (f.abs_cx * abs_Dx + f.abs_cy * abs_Dy) + f.abs_cz * abs_Dz;
-        // f(1) = a - 2 beta + c, k = 9.
+        // f(1) = a - 2 beta + c, k = 9 (c is a leaf of depth 2).
         const int sf1 = CertainSign((a - 2 * beta) + f.c, eps(9) * ((a + 2 * abs_beta) + f.abs_c));
         if (sf1 == 0)
             return kUndecided;
@@ -127,9 +131,9 @@ int ExactFilter::Trace(int x, int y) const {
                 return kUndecided;
             if (sbeta_a < 0)
                 continue;
-            // disc = beta^2 - a c first (k = 13, cheap); Lagrange's form when that is too close.
+            // disc = beta^2 - a c first (k = 12, cheap); Lagrange's form when that is too close.
             int sdisc =
-                CertainSign(beta * beta - a * f.c, eps(13) * (abs_beta * abs_beta + a * f.abs_c));
+                CertainSign(beta * beta - a * f.c, eps(12) * (abs_beta * abs_beta + a * f.abs_c));
             if (sdisc == 0) {
                 const Bounded disc = disc_of(f);
                 sdisc = CertainSign(disc.value, disc.error);

@@ -25,7 +25,7 @@ class ExactFilter {
     struct FilterSphere {
         double cx, cy, cz, abs_cx, abs_cy, abs_cz;
         double r2;       // r * r
-        double c, abs_c; // <C, C> - r^2 and <|C|, |C|> + r^2
+        double c, abs_c; // <C, C> - r^2 rounded toward 0, and |c|
     };
     double Vw_, Vh_, d_;
     int Cw_, Ch_;

@@ -328,6 +328,16 @@ TEST_CASE("exact: the camera inside a sphere, spheres behind the camera") {
     for (const Color& c : canvas.Pixels())
         CHECK(c == kGray);
     CheckFilteredEqualsUnfiltered(scene, 64, 64);
+    SUBCASE("the camera exactly on a huge sphere's surface: c = 0, decided in double") {
+        const Scene on = With({{{0, 0, 1e30}, 1e30, kRed}});
+        ExactStats stats;
+        CheckFilteredEqualsUnfiltered(on, 32, 32, &stats);
+        CHECK(stats.pixels_settled_exactly == 0); // c is exact per sphere, its bound 0
+        Canvas canvas(32, 32);
+        RenderExact(on, canvas);
+        for (const Color& c : canvas.Pixels())
+            CHECK(c == kRed); // t2 = 0 < 1 < t1 = 2 <C, D> / <D, D>
+    }
 }
 
 TEST_CASE("exact: bad scenes are refused, out-of-range scenes are settled exactly") {
@@ -438,6 +448,9 @@ TEST_SUITE("slow") {
             CAPTURE(i);
             REQUIRE(ExactFilter::Applies(scenes[i], 16, 16));
             CheckFilteredEqualsUnfiltered(scenes[i], 16, 16);
+            // The widest canvas the command line allows: |C_x| up to 8192 in E1.
+            REQUIRE(ExactFilter::Applies(scenes[i], 16384, 1));
+            CheckFilteredEqualsUnfiltered(scenes[i], 16384, 1);
         }
     }
 
