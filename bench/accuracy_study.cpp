@@ -29,8 +29,9 @@ using namespace cgfs;
 
 namespace {
 
-constexpr const char* kCommand = "cmake --build --preset default --target accuracy_study && "
-                                 "build/default/bench/accuracy_study --write-docs docs";
+constexpr const char* kCommand =
+    "cmake --preset default && cmake --build --preset default --target accuracy_study && "
+    "build/default/bench/accuracy_study --write-docs docs";
 
 struct StudyOptions {
     std::optional<std::string> docs; // --write-docs DIR
@@ -40,7 +41,13 @@ struct StudyOptions {
     std::vector<std::string> only; // --scene NAME, repeatable
 };
 
+// Bad input: exit 2.
 struct StudyError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// A failure to write the page or its images: exit 1.
+struct WriteError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
@@ -100,6 +107,9 @@ StudyOptions ParseOptions(int argc, char** argv) {
             throw StudyError("unknown option '" + arg + "'");
         }
     }
+    if (options.docs && !options.only.empty())
+        throw StudyError(
+            "--scene cannot be combined with --write-docs: the page covers every scene");
     return options;
 }
 
@@ -638,6 +648,19 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
           "scene's numbers). tests/test_accuracy_doc.cpp re-renders every count below and "
           "fails when one no longer matches.\n\n";
     md << "Regenerate this page and its error maps with\n\n```sh\n" << kCommand << "\n```\n\n";
+    md << "The variants (`chapter02_basic --precision P --quadratic Q`):\n\n"
+          "- float, double, long-double: the scalar type of CanvasToViewport through TraceRay "
+          "(Listings 2-2 to 2-5), with GLM vectors of that type ([docs/precision.md]"
+          "(precision.md)).\n"
+          "- book: Listing 2-5 as printed, b*b - 4*a*c and (-b +- sqrt(disc)) / 2a "
+          "([`intersect_ray_sphere.h`](../chapter02_basic/intersect_ray_sphere.h)).\n"
+          "- stable: the discriminant in the geometric form of Haines, Guenther and "
+          "Akenine-Moeller (Ray Tracing Gems, ch. 7), 4a (r^2 - |l|^2), and the roots q/a and "
+          "c/q ([`intersect_ray_sphere_stable.h`]"
+          "(../chapter02_basic/intersect_ray_sphere_stable.h)).\n"
+          "- exact: every decision of Listings 2-2 and 2-4 mathematically true for the scene's "
+          "doubles and the rational rays of E1..E3; a floating-point filter with a proven "
+          "bound, GMP rationals where it cannot decide ([docs/exact.md](exact.md)).\n\n";
     md << "- Machine: " << machine.cpu << ", " << machine.logical_cpus
        << " logical CPUs (from /proc/cpuinfo), shared with other work while measuring.\n"
        << "- Compiler: " << machine.compiler << ", build type " << CGFS_BUILD_TYPE << ", flags `"
@@ -685,23 +708,19 @@ void WriteText(const fs::path& path, const std::string& text) {
         if (!out) {
             std::error_code ignored;
             fs::remove(temporary, ignored);
-            throw StudyError(path.string() + ": cannot write");
+            throw WriteError(path.string() + ": cannot write");
         }
     }
     std::error_code error;
     fs::rename(temporary, path, error);
     if (error) {
         fs::remove(temporary, error);
-        throw StudyError(path.string() + ": " + error.message());
+        throw WriteError(path.string() + ": " + error.message());
     }
 }
 
 void WriteDocs(const fs::path& dir, const std::vector<SceneResult>& results,
                const StudyOptions& options) {
-    std::error_code error;
-    fs::create_directories(dir / "images", error);
-    if (error)
-        throw StudyError((dir / "images").string() + ": " + error.message());
     for (const SceneResult& r : results) {
         if (r.scene.name == "figure_2_10")
             continue;
@@ -721,6 +740,13 @@ void WriteDocs(const fs::path& dir, const std::vector<SceneResult>& results,
 int main(int argc, char** argv) {
     try {
         const StudyOptions options = ParseOptions(argc, argv);
+        if (options.docs) { // before the long measurement, so that a bad folder fails at once
+            std::error_code error;
+            const fs::path images = fs::path(*options.docs) / "images";
+            fs::create_directories(images, error);
+            if (error)
+                throw WriteError(images.string() + ": " + error.message());
+        }
         const std::vector<StudyScene> scenes = LoadScenes(options);
         std::vector<SceneResult> results;
         for (const StudyScene& scene : scenes) {
@@ -739,6 +765,9 @@ int main(int argc, char** argv) {
     } catch (const SceneError& e) {
         std::cerr << e.what() << "\n";
         return 2;
+    } catch (const WriteError& e) {
+        std::cerr << "accuracy_study: error: " << e.what() << "\n";
+        return 1;
     } catch (const ImageFileError& e) {
         std::cerr << "accuracy_study: error: " << e.what() << "\n";
         return 1;

@@ -12,7 +12,6 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -55,10 +54,39 @@ std::vector<std::string> Cells(const std::string& row) {
     return cells;
 }
 
+// Parsed by hand: std::regex draws GCC 12 -Wmaybe-uninitialized under the sanitizers.
+bool IsDigits(const std::string& s) {
+    return !s.empty() && s.size() < 10 && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// "### scene, N x N": the scene and N, or nothing.
+std::optional<std::pair<std::string, int>> Heading(const std::string& line) {
+    if (line.rfind("### ", 0) != 0)
+        return std::nullopt;
+    const std::size_t comma = line.find(", ", 4);
+    const std::size_t x = line.find(" x ", comma == std::string::npos ? 0 : comma);
+    if (comma == std::string::npos || x == std::string::npos)
+        return std::nullopt;
+    const std::string w = line.substr(comma + 2, x - comma - 2), h = line.substr(x + 3);
+    if (!IsDigits(w) || w != h)
+        return std::nullopt;
+    return std::pair{line.substr(4, comma - 4), std::stoi(w)};
+}
+
+// "| [scene](#anchor) | ...": the scene, or nothing.
+std::optional<std::string> GlanceScene(const std::string& line) {
+    if (line.rfind("| [", 0) != 0)
+        return std::nullopt;
+    const std::size_t end = line.find("](#");
+    if (end == std::string::npos)
+        return std::nullopt;
+    return line.substr(3, end - 3);
+}
+
 Count ParseCount(const std::string& cell, int line) {
     if (cell == "refused")
         return {std::nullopt, line};
-    REQUIRE_MESSAGE(std::regex_match(cell, std::regex("[0-9]+")),
+    REQUIRE_MESSAGE(IsDigits(cell),
                     "docs/accuracy.md:" << line << ": not a pixel count: '" << cell << "'");
     return {std::stol(cell), line};
 }
@@ -74,24 +102,21 @@ Page ParsePage() {
     std::ifstream in(kDoc);
     REQUIRE_MESSAGE(in, kDoc << " is missing; regenerate it (see bench/accuracy_study.cpp)");
     Page page;
-    const std::regex heading(R"(### ([A-Za-z0-9_]+), ([0-9]+) x ([0-9]+))");
-    const std::regex glance_row(R"(\| \[([A-Za-z0-9_]+)\]\(#[^)]*\) \|.*)");
     std::vector<std::string> glance_columns;
     std::size_t count_column = 0, columns = 0; // of the current section's table
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
         number++;
-        std::smatch m;
-        if (std::regex_match(line, m, heading)) {
-            page.sections.push_back({m[1], std::stoi(m[2]), {}});
+        if (const auto heading = Heading(line)) {
+            page.sections.push_back({heading->first, heading->second, {}});
         } else if (line.rfind("| scene |", 0) == 0) {
             glance_columns = Cells(line);
-        } else if (std::regex_match(line, m, glance_row)) {
+        } else if (const auto scene = GlanceScene(line)) {
             const std::vector<std::string> cells = Cells(line);
             REQUIRE(cells.size() == glance_columns.size());
             for (std::size_t i = 1; i < cells.size(); i++)
-                page.at_a_glance[m[1]][glance_columns[i]] = ParseCount(cells[i], number);
+                page.at_a_glance[*scene][glance_columns[i]] = ParseCount(cells[i], number);
         } else if (!page.sections.empty() && line.rfind("| variant |", 0) == 0) {
             const std::vector<std::string> header = Cells(line);
             const auto column = std::find(header.begin(), header.end(), kCountColumn);
