@@ -582,8 +582,8 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
        << " of the " << pixels << " pixels of this study in double, and GMP settled those. ";
     if (exact.cost <= stable.cost)
         md << "On these scenes it is no dearer than double/stable, so when the image must be "
-              "right, use exact; its price rises only with the number of near-ties the filter "
-              "must hand to GMP.\n";
+              "right, use exact; its price rises with the pixels its filter must hand to GMP "
+              "(see each scene's count).\n";
     else
         md << "It is dearer than double/stable"
            << (all_ties ? ", whose few wrong pixels are all ties or near-ties" : "")
@@ -607,9 +607,11 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
        << " (book) and " << Times(lstable.cost)
        << " (stable): 11 more bits than double, paid for in x87 code. long-double/book is wrong "
           "on "
-       << Join(lbook.wrong_on) << "; long-double/stable on " << Join(lstable.wrong_on)
-       << ". Against double/book's " << book.wrong_on.size()
-       << " scenes, it postpones the book formula's breakdown; it does not remove it.\n";
+       << Join(lbook.wrong_on) << ", where double/book is wrong on " << book.wrong_on.size()
+       << (book.wrong_on.size() == 1 ? " scene" : " scenes")
+       << ": the extra bits postpone the book formula's breakdown, they do not remove it. "
+          "long-double/stable is wrong on "
+       << Join(lstable.wrong_on) << ".\n";
 }
 
 void Targets(std::ostream& md, const SceneResult* fig, const std::vector<SceneResult>& results) {
