@@ -5,6 +5,7 @@
 #include "canvas_to_viewport.h"
 #include "image_file.h"
 #include "intersect_ray_sphere.h"
+#include "intersect_ray_sphere_stable.h"
 #include "ray_meets_sphere.h"
 #include "render.h"
 #include "variant.h"
@@ -240,6 +241,30 @@ TEST_CASE("float's range: its ends are where b*b underflows and 4ac overflows") 
     CHECK(b_at_bound * b_at_bound == std::numeric_limits<float>::min());
     const float b_below = smallest_b(0x1p-26f);
     CHECK_FALSE(std::isnormal(b_below * b_below));
+}
+
+TEST_CASE("double's range: the parser's extremes on a 16384 canvas stay finite and normal") {
+    // Every number at 1e30, the corner pixel: C_x V_w = -8.192e33, then the largest terms.
+    Scene big;
+    big.Vw = big.Vh = big.d = 1e30;
+    const Vec3<double> D = CanvasToViewport<double>(-8192, -8192, 16384, 16384, big);
+    CHECK(D.x == -5e29);
+    const Sphere far{{1e30, 1e30, -1e30}, 1e30, {0, 0, 0}};
+    const RaySphereQuadratic<double> q = RayMeetsSphere<double>({0, 0, 0}, D, far);
+    CHECK(std::isfinite(q.b * q.b - 4 * q.a * q.c));
+    CHECK(q.b * q.b < 1e122);
+    CHECK(4 * q.a * q.c < 1e122);
+    CHECK(std::isfinite(StableDiscriminant(q, D, far)));
+    // Every number at 1e-30, pixel x = -1 of 16384: the smallest b is 2^-13 1e-60.
+    Scene small;
+    small.Vw = small.Vh = small.d = 1e-30;
+    const Vec3<double> d = CanvasToViewport<double>(-1, 0, 16384, 16384, small);
+    const Sphere tiny{{1e-30, 0, 0}, 1e-30, {0, 0, 0}};
+    const RaySphereQuadratic<double> p = RayMeetsSphere<double>({0, 0, 0}, d, tiny);
+    CHECK(std::isnormal(p.b * p.b));
+    CHECK(p.b * p.b > 1e-129);
+    CHECK(p.c == 0); // the camera on the surface: 1e-60 - 1e-60
+    CHECK(std::isnormal(StableDiscriminant(p, d, tiny)));
 }
 
 TEST_CASE("CheckRange: refuses a value outside the precision and names one that holds it") {
