@@ -166,7 +166,7 @@ TEST_CASE("extreme scene tangent_rays: four pixel rays are exactly tangent, and 
     CHECK(double(tangent.t) == doctest::Approx(2161120.0 * 2097152.0 / 2161121.0).epsilon(1e-15));
 }
 
-TEST_CASE("extreme scene crossing_plane: rays leaving the red sphere at exactly t = 1 count") {
+TEST_CASE("extreme scene crossing_plane: rays leaving a sphere at exactly t = 1 count") {
     const Scene scene = Extreme("crossing_plane");
     // The red sphere's center (0, 0, 1) is on the plane z = d = 1; the ray of canvas
     // (50, 0) reaches V = (0.25, 0, 1), on the sphere (r = 0.25), at t = 1 exactly.
@@ -176,6 +176,11 @@ TEST_CASE("extreme scene crossing_plane: rays leaving the red sphere at exactly 
     // (-30, -40) lies on the same ring; one pixel further out leaves the sphere before t = 1.
     CHECK(TraceRayExact(scene, kSize, kSize, -30, -40).t == 1.0L);
     CHECK(TraceRayExact(scene, kSize, kSize, 51, 0).sphere != 0);
+    // Blue (-0.375, 0.25, 1.5), r = 0.75: V = (0.175, 0.15, 1) of canvas (35, 30) is on it,
+    // |V - C|^2 = 0.3025 + 0.01 + 0.25 = 0.5625 = r^2, so the ray leaves blue at t = 1.
+    const ExactTrace blue = TraceRayExact(scene, kSize, kSize, 35, 30);
+    CHECK(blue.sphere == 1);
+    CHECK(blue.t == 1.0L);
     // Inside the ring the ray leaves the sphere beyond the plane: the cut shows its inside.
     const ExactTrace center = TraceRayExact(scene, kSize, kSize, 0, 0);
     CHECK(center.sphere == 0);
