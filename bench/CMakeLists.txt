@@ -13,3 +13,18 @@ target_compile_definitions(accuracy_study PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGFS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   CGFS_CXX_FLAGS="${cgfs_study_flags}")
+
+# Bad input exits 2 and a folder that cannot be written exits 1, before any measuring;
+# a tiny full run writes the page and its error maps.
+if(CGFS_TESTS)
+  set(study $<TARGET_FILE:accuracy_study>)
+  add_test(NAME accuracy_study_bad_option
+    COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^accuracy_study: error: unknown option '--bogus'$\"" ${study})
+  add_test(NAME accuracy_study_even_reps
+    COMMAND sh -c "\"$0\" --reps 4 2>/dev/null; [ $? -eq 2 ]" ${study})
+  add_test(NAME accuracy_study_unwritable_docs
+    COMMAND sh -c "\"$0\" --write-docs /proc/accuracy_study 2>/dev/null; [ $? -eq 1 ] && [ ! -e /proc/accuracy_study ]" ${study})
+  add_test(NAME accuracy_study_writes_docs
+    COMMAND sh -c "d=$(mktemp -d) && \"$0\" --reps 1 --size 8 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## Conclusions' \"$d/accuracy.md\" && [ -s \"$d/images/error_tiny_sphere_double-book.png\" ]; s=$?; rm -rf \"$d\"; exit $s" ${study})
+  set_tests_properties(accuracy_study_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
+endif()
