@@ -6,6 +6,8 @@
 #include "render.h"
 #include "scene_file.h"
 
+#include "fresh_folder.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -40,14 +42,6 @@ Run RunWith(const std::vector<std::string>& args) {
     run.out = out.str();
     run.err = err.str();
     return run;
-}
-
-fs::path FreshFolder(const char* name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("cgfs-cli-test-" + std::to_string(::getpid())) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
 }
 
 std::vector<std::string> Listing(const fs::path& dir) {

@@ -2,6 +2,8 @@
 
 #include "image_file.h"
 
+#include "fresh_folder.h"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -13,13 +15,6 @@ using namespace cgfs;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path FreshFolder(const char* name) {
-    const fs::path dir = fs::temp_directory_path() / ("cgfs-test-" + std::to_string(::getpid())) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 std::string Slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -4,6 +4,8 @@
 #include "render.h"
 #include "scene_file.h"
 
+#include "fresh_folder.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -43,14 +45,6 @@ struct Bad {
     std::string text;
     std::string message; // after "t.scene:"
 };
-
-fs::path FreshFolder(const char* name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("cgfs-scene-test-" + std::to_string(::getpid())) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 void WriteFile(const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
