@@ -127,6 +127,7 @@ Options:
 
 Window keys:
   P                   next precision: float, double, long-double, exact
+                      (skipping those whose range cannot hold the scene)
   F                   next formula for the roots: book, stable
   S                   save the image as a PNG in the working folder
   Esc, Q              quit

@@ -53,7 +53,7 @@ std::vector<Value> SceneValues(const Scene& scene) {
                                  {"projection_plane_d", scene.d, true}};
     for (std::size_t i = 0; i < scene.spheres.size(); i++) {
         const Sphere& s = scene.spheres[i];
-        const std::string sphere = "sphere " + std::to_string(i + 1) + " ";
+        const std::string sphere = "sphere " + std::to_string(i) + " ";
         values.push_back({sphere + "center x", s.center.x, false});
         values.push_back({sphere + "center y", s.center.y, false});
         values.push_back({sphere + "center z", s.center.z, false});

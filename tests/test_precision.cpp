@@ -274,14 +274,14 @@ TEST_CASE("CheckRange: refuses a value outside the precision and names one that 
 
     scene.spheres.push_back({{0, 0, 5}, 1e-25, {0, 0, 0}});
     CHECK(CheckRange({Precision::float_, Quadratic::stable}, scene).value_or("") ==
-          "sphere 4 radius 1e-25 is outside the range of --precision float, magnitudes "
+          "sphere 3 radius 1e-25 is outside the range of --precision float, magnitudes "
           "[1e-07, 1e+09]; --precision double holds this scene");
     CHECK_FALSE(CheckRange({Precision::double_, Quadratic::book}, scene).has_value());
 
     Scene far = Figure2_10Scene();
     far.spheres[1].center.z = 3e10;
     CHECK(CheckRange({Precision::float_, Quadratic::book}, far).value_or("") ==
-          "sphere 2 center z 3e+10 is outside the range of --precision float, magnitudes "
+          "sphere 1 center z 3e+10 is outside the range of --precision float, magnitudes "
           "[1e-07, 1e+09]; --precision double holds this scene");
 
     Scene tele = Figure2_10Scene();
@@ -302,13 +302,13 @@ TEST_CASE("CheckRange: refuses a value outside the precision and names one that 
     // Outside double's range (a scene built in code): long double holds it.
     Scene huge = With({{{0, 0, 1e75}, 1, {0, 0, 0}}});
     CHECK(CheckRange({Precision::double_, Quadratic::stable}, huge).value_or("") ==
-          "sphere 1 center z 1e+75 is outside the range of --precision double, magnitudes "
+          "sphere 0 center z 1e+75 is outside the range of --precision double, magnitudes "
           "[1e-70, 1e+70]; --precision long-double holds this scene");
     CHECK_FALSE(CheckRange({Precision::exact, Quadratic::book}, huge).has_value());
 
     Scene nan = With({{{0, 0, 1}, std::nan(""), {0, 0, 0}}});
     CHECK(CheckRange({Precision::exact, Quadratic::book}, nan).value_or("") ==
-          "sphere 1 radius nan is not a finite number");
+          "sphere 0 radius nan is not a finite number");
     Scene flat = Figure2_10Scene();
     flat.d = 0;
     CHECK(CheckRange({Precision::double_, Quadratic::book}, flat).value_or("") ==
@@ -384,7 +384,7 @@ TEST_CASE("--precision float: a scene outside its range exits 2, names the value
     };
     std::string err;
     CHECK(run({scene, "--precision", "float", "-o", out}, err) == 2);
-    CHECK(err == scene + ": error: sphere 1 radius 1e-25 is outside the range of --precision "
+    CHECK(err == scene + ": error: sphere 0 radius 1e-25 is outside the range of --precision "
                          "float, magnitudes [1e-07, 1e+09]; --precision double holds this scene\n");
     CHECK(run({scene, "--precision", "float", "--probe", "0,0"}, err) == 2);
     CHECK_FALSE(fs::exists(out));
