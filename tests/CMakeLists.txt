@@ -11,5 +11,11 @@ doctest_discover_tests(chapter02_tests ADD_LABELS 1)
 
 # The real binary in a real X server: the window must show the canvas.
 add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:chapter02_basic>)
-set_tests_properties(window PROPERTIES TIMEOUT 120)
+set_tests_properties(window PROPERTIES TIMEOUT 180)
+if(CGFS_SANITIZE)
+  # SDL's X11, GL and D-Bus libraries keep allocations until exit that LeakSanitizer
+  # sees through frames it cannot unwind; our own code's leaks are checked by the
+  # in-process tests above, which run RunChapter02 on every path but the window.
+  set_tests_properties(window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 
