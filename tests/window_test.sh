@@ -6,7 +6,7 @@ set -euo pipefail
 bin=$(realpath "$1")
 # An extreme scene whose variants render differently (docs/accuracy.md).
 scene=$(realpath "$(dirname "$0")/../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
-for tool in xvfb-run xdotool import compare; do
+for tool in xvfb-run xdotool import compare openbox; do
     command -v "$tool" >/dev/null || { echo "window test needs $tool (.ci/install-deps)"; exit 1; }
 done
 work=$(mktemp -d)
@@ -86,6 +86,21 @@ xdotool windowfocus --sync "$wid"
 xdotool key Escape
 wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
+
+# Closing the window through a window manager (openbox closes on Alt+F4 by
+# sending WM_DELETE_WINDOW) quits too.
+openbox >/dev/null 2>&1 &
+wm=$!
+sleep 1
+"$bin" --size 64x64 >out.txt 2>err.txt &
+pid=$!
+wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
+xdotool windowactivate --sync "$wid" 2>/dev/null || xdotool windowfocus --sync "$wid"
+sleep 0.5
+xdotool key alt+F4
+wait_exit "$pid" || fail "closing the window: exit status $?"
+echo "closing the window quits with status 0"
+kill "$wm"
 INSIDE
 
 cat >>inside.sh <<'INSIDE'
