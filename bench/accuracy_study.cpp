@@ -262,7 +262,7 @@ NearestTie Nearest(const Scene& scene, int Cw, int Ch, int x, int y) {
         const mpq_class a = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
         const mpq_class b = 2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]);
         const mpq_class c = CO[0] * CO[0] + CO[1] * CO[1] + CO[2] * CO[2] - r * r;
-        const std::string sphere = "sphere " + std::to_string(i + 1);
+        const std::string sphere = "sphere " + std::to_string(i); // from 0, as the probe counts
         const double at_t_min = mpq_class(abs(a + b + c) / (abs(a) + abs(b) + abs(c))).get_d();
         const double touch = mpq_class(abs(b * b - 4 * a * c) / (b * b + abs(4 * a * c))).get_d();
         if (at_t_min < nearest.gap)
