@@ -615,20 +615,28 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
 }
 
 void Targets(std::ostream& md, const SceneResult* fig, const std::vector<SceneResult>& results) {
-    md << "## Against the targets\n\nReported, not asserted (issue 4, item 9).\n\n";
+    md << "## Against the targets\n\nReported, not asserted (issue 4, item 9); medians, so a "
+          "ratio near its target may land on either side from one run to the next.\n\n";
     std::vector<double> stable;
-    for (const SceneResult& r : results)
+    std::vector<std::string> over;
+    std::string worst;
+    for (const SceneResult& r : results) {
         stable.push_back(r.Of(kStableDouble).median_ms / r.Of(kBookDouble).median_ms);
+        if (stable.back() > 1.5)
+            over.push_back(r.scene.name + " (" + Times(stable.back()) + ")");
+        if (stable.back() == *std::max_element(stable.begin(), stable.end()))
+            worst = r.scene.name;
+    }
     if (fig) {
         const double s = fig->Of(kStableDouble).median_ms / fig->Of(kBookDouble).median_ms;
         const double e = fig->Of(kExact).median_ms / fig->Of(kBookDouble).median_ms;
-        md << "- double/stable within 1.5x of double/book: " << Format("%.2fx", s)
-           << " on Figure 2-10 at " << fig->scene.size << " x " << fig->scene.size << ", "
-           << Format("%.2fx", *std::max_element(stable.begin(), stable.end()))
-           << " at worst over all scenes: "
-           << (*std::max_element(stable.begin(), stable.end()) <= 1.5 ? "met" : "not met") << ".\n";
+        md << "- double/stable within 1.5x of double/book: " << Times(s) << " on Figure 2-10 at "
+           << fig->scene.size << " x " << fig->scene.size << ", " << (s <= 1.5 ? "met" : "not met")
+           << "; over all " << results.size() << " scenes " << Times(GeometricMean(stable))
+           << " (geometric mean), " << Times(*std::max_element(stable.begin(), stable.end()))
+           << " at worst (" << worst << "); above 1.5x on " << Join(over) << ".\n";
         md << "- exact within 2x of double/book on Figure 2-10 at " << fig->scene.size << " x "
-           << fig->scene.size << ": " << Format("%.2fx", e) << ", " << (e <= 2 ? "met" : "not met")
+           << fig->scene.size << ": " << Times(e) << ", " << (e <= 2 ? "met" : "not met")
            << ".\n\n";
     }
 }
