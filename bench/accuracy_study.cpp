@@ -607,8 +607,8 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
        << " (book) and " << Times(lstable.cost)
        << " (stable): 11 more bits than double, paid for in x87 code. long-double/book is wrong "
           "on "
-       << Join(lbook.wrong_on) << ", where double/book is wrong on " << book.wrong_on.size()
-       << (book.wrong_on.size() == 1 ? " scene" : " scenes")
+       << lbook.wrong_on.size() << (lbook.wrong_on.size() == 1 ? " scene, " : " scenes, ")
+       << Join(lbook.wrong_on) << "; double/book on " << book.wrong_on.size()
        << ": the extra bits postpone the book formula's breakdown, they do not remove it. "
           "long-double/stable is wrong on "
        << Join(lstable.wrong_on) << ".\n";
