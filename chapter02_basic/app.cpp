@@ -33,8 +33,8 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
         return 2;
     }
     if (const auto range_error = CheckRange(options.variant, scene)) {
-        err << (options.scene_path ? *options.scene_path : "chapter02_basic") << ": error: "
-            << *range_error << "\n";
+        err << (options.scene_path ? *options.scene_path : "chapter02_basic")
+            << ": error: " << *range_error << "\n";
         return 2;
     }
 

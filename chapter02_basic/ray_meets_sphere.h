@@ -7,8 +7,7 @@ namespace cgfs {
 
 // E9, E11: CO = O - C and the coefficients of a t^2 + b t + c = 0, computed
 // as Listing 2-5 computes them, for the probe, the tests and the variants.
-template <typename T>
-struct RaySphereQuadratic {
+template <typename T> struct RaySphereQuadratic {
     Vec3<T> CO;
     T a, b, c;
 };

@@ -27,9 +27,9 @@ struct Scene {
 inline Scene Figure2_10Scene() {
     Scene scene;
     scene.spheres = {
-        {{0, -1, 3}, 1, {255, 0, 0}},  // Red
-        {{2, 0, 4}, 1, {0, 0, 255}},   // Blue
-        {{-2, 0, 4}, 1, {0, 255, 0}},  // Green
+        {{0, -1, 3}, 1, {255, 0, 0}}, // Red
+        {{2, 0, 4}, 1, {0, 0, 255}},  // Blue
+        {{-2, 0, 4}, 1, {0, 255, 0}}, // Green
     };
     return scene;
 }

@@ -16,7 +16,9 @@ std::string Name(Precision precision) {
     return "?";
 }
 
-std::string Name(Quadratic quadratic) { return quadratic == Quadratic::book ? "book" : "stable"; }
+std::string Name(Quadratic quadratic) {
+    return quadratic == Quadratic::book ? "book" : "stable";
+}
 
 std::string Name(const Variant& variant) {
     if (variant.precision == Precision::exact)
@@ -25,8 +27,8 @@ std::string Name(const Variant& variant) {
 }
 
 std::optional<Precision> ParsePrecision(const std::string& text) {
-    for (Precision p : {Precision::float_, Precision::double_, Precision::long_double,
-                        Precision::exact})
+    for (Precision p :
+         {Precision::float_, Precision::double_, Precision::long_double, Precision::exact})
         if (text == Name(p))
             return p;
     return std::nullopt;
@@ -41,8 +43,8 @@ std::optional<Quadratic> ParseQuadratic(const std::string& text) {
 
 const std::vector<Variant>& AllVariants() {
     static const std::vector<Variant> all = {
-        {Precision::double_, Quadratic::book},      {Precision::double_, Quadratic::stable},
-        {Precision::float_, Quadratic::book},       {Precision::float_, Quadratic::stable},
+        {Precision::double_, Quadratic::book},     {Precision::double_, Quadratic::stable},
+        {Precision::float_, Quadratic::book},      {Precision::float_, Quadratic::stable},
         {Precision::long_double, Quadratic::book}, {Precision::long_double, Quadratic::stable},
         {Precision::exact, Quadratic::book},
     };

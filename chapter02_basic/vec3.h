@@ -7,8 +7,7 @@
 
 namespace cgfs {
 
-template <typename T>
-using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <typename T> using Vec3 = glm::vec<3, T, glm::defaultp>;
 
 using glm::dot;
 

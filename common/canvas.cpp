@@ -11,10 +11,14 @@ Canvas::Canvas(int Cw, int Ch) : Cw_(Cw), Ch_(Ch) {
 }
 
 // S_x = floor(Cw/2) + C_x; for even Cw this is the book's Cw/2 + Cx.
-int ScreenX(int Cw, int x) { return Cw / 2 + x; }
+int ScreenX(int Cw, int x) {
+    return Cw / 2 + x;
+}
 
 // S_y = ceil(Ch/2) - 1 - C_y; for even Ch this is the demo's Ch/2 - Cy - 1.
-int ScreenY(int Ch, int y) { return (Ch - Ch / 2) - 1 - y; }
+int ScreenY(int Ch, int y) {
+    return (Ch - Ch / 2) - 1 - y;
+}
 
 void Canvas::PutPixel(int x, int y, Color color) {
     // Compare before mapping so that no x or y, however large, can overflow.
@@ -23,8 +27,12 @@ void Canvas::PutPixel(int x, int y, Color color) {
     pixels_[static_cast<std::size_t>(ScreenY(Ch_, y)) * Cw_ + ScreenX(Cw_, x)] = color;
 }
 
-int CanvasX(int Cw, int Sx) { return Sx - Cw / 2; }
+int CanvasX(int Cw, int Sx) {
+    return Sx - Cw / 2;
+}
 
-int CanvasY(int Ch, int Sy) { return (Ch - Ch / 2) - 1 - Sy; }
+int CanvasY(int Ch, int Sy) {
+    return (Ch - Ch / 2) - 1 - Sy;
+}
 
 } // namespace cgfs

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <memory>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace cgfs {
@@ -22,7 +22,9 @@ std::string Lowercase(std::string s) {
     return s;
 }
 
-std::string Reason(int error) { return std::strerror(error); }
+std::string Reason(int error) {
+    return std::strerror(error);
+}
 
 std::string RGBBytes(const Canvas& canvas) {
     std::string bytes;

@@ -73,8 +73,8 @@ Window::Window(const std::string& title, int width, int height) : impl_(std::mak
         impl_->texture = SDL_CreateTexture(impl_->renderer, SDL_PIXELFORMAT_RGB24,
                                            SDL_TEXTUREACCESS_STREAMING, width, height);
     if (!impl_->texture) {
-        throw WindowError("cannot open a " + std::to_string(width) + "x" +
-                          std::to_string(height) + " window: " + SDL_GetError() + advice);
+        throw WindowError("cannot open a " + std::to_string(width) + "x" + std::to_string(height) +
+                          " window: " + SDL_GetError() + advice);
     }
 }
 
@@ -85,7 +85,8 @@ void Window::Show(const Canvas& canvas) {
     int pitch = 0;
     if (SDL_LockTexture(impl_->texture, nullptr, &pixels, &pitch) == 0) {
         for (int Sy = 0; Sy < canvas.Ch(); ++Sy) {
-            auto* row = static_cast<unsigned char*>(pixels) + static_cast<std::ptrdiff_t>(Sy) * pitch;
+            auto* row =
+                static_cast<unsigned char*>(pixels) + static_cast<std::ptrdiff_t>(Sy) * pitch;
             for (int Sx = 0; Sx < canvas.Cw(); ++Sx) {
                 const Color c = canvas.At(Sx, Sy);
                 row[3 * Sx + 0] = c.r;
@@ -100,7 +101,9 @@ void Window::Show(const Canvas& canvas) {
     SDL_RenderPresent(impl_->renderer);
 }
 
-void Window::SetTitle(const std::string& title) { SDL_SetWindowTitle(impl_->window, title.c_str()); }
+void Window::SetTitle(const std::string& title) {
+    SDL_SetWindowTitle(impl_->window, title.c_str());
+}
 
 WindowEvent Window::WaitEvent() {
     SDL_Event e;
@@ -121,8 +124,10 @@ WindowEvent Window::WaitEvent() {
             int w = 0, h = 0;
             SDL_GetWindowSize(impl_->window, &w, &h);
             WindowEvent m{WindowEvent::mouse_move};
-            m.Sx = w > 0 ? static_cast<int>(static_cast<long long>(e.motion.x) * impl_->width / w) : 0;
-            m.Sy = h > 0 ? static_cast<int>(static_cast<long long>(e.motion.y) * impl_->height / h) : 0;
+            m.Sx =
+                w > 0 ? static_cast<int>(static_cast<long long>(e.motion.x) * impl_->width / w) : 0;
+            m.Sy = h > 0 ? static_cast<int>(static_cast<long long>(e.motion.y) * impl_->height / h)
+                         : 0;
             return m;
         }
         case SDL_WINDOWEVENT:

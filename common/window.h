@@ -12,8 +12,8 @@ namespace cgfs {
 // What the chapter's program needs to hear from the window.
 struct WindowEvent {
     enum Kind { quit, key_press, mouse_move, redraw } kind = redraw;
-    char key = 0;         // lowercase letter or digit, for kind == key_press
-    int Sx = 0, Sy = 0;   // screen pixel under the mouse, for kind == mouse_move
+    char key = 0;       // lowercase letter or digit, for kind == key_press
+    int Sx = 0, Sy = 0; // screen pixel under the mouse, for kind == mouse_move
 };
 
 class Window {

@@ -22,10 +22,11 @@ TEST_CASE("Figure 2-11 golden image") {
                 firstSx = Sx;
                 firstSy = Sy;
             }
-    CHECK_MESSAGE(differing == 0, "first difference at screen (" << firstSx << ", " << firstSy << ")");
+    CHECK_MESSAGE(differing == 0,
+                  "first difference at screen (" << firstSx << ", " << firstSy << ")");
     // A few pixels named outright: background corner, each sphere's center.
     CHECK(canvas.At(0, 0) == Color{255, 255, 255});
-    CHECK(canvas.At(300, 399) == Color{255, 0, 0});  // red (0, -1, 3): V = (0, -1/3, 1)
-    CHECK(canvas.At(450, 299) == Color{0, 0, 255});  // blue (2, 0, 4): V = (0.5, 0, 1)
-    CHECK(canvas.At(150, 299) == Color{0, 255, 0});  // green (-2, 0, 4)
+    CHECK(canvas.At(300, 399) == Color{255, 0, 0}); // red (0, -1, 3): V = (0, -1/3, 1)
+    CHECK(canvas.At(450, 299) == Color{0, 0, 255}); // blue (2, 0, 4): V = (0.5, 0, 1)
+    CHECK(canvas.At(150, 299) == Color{0, 255, 0}); // green (-2, 0, 4)
 }

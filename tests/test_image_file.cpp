@@ -7,9 +7,9 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 using namespace cgfs;
 namespace fs = std::filesystem;

@@ -54,9 +54,13 @@ TEST_CASE("PutPixel") {
         CHECK(CanvasToViewport(0, 0, 5, 3, Scene{}) == Vec3<double>(0, 0, 1));
     }
     SUBCASE("out of range does nothing") {
-        for (auto [x, y] : std::vector<std::pair<int, int>>{
-                 {300, 0}, {-301, 0}, {0, 300}, {0, -301}, {INT_MAX, 0}, {0, INT_MIN},
-                 {INT_MIN, INT_MAX}})
+        for (auto [x, y] : std::vector<std::pair<int, int>>{{300, 0},
+                                                            {-301, 0},
+                                                            {0, 300},
+                                                            {0, -301},
+                                                            {INT_MAX, 0},
+                                                            {0, INT_MIN},
+                                                            {INT_MIN, INT_MAX}})
             CHECK(PaintedPixel(600, 600, x, y) == std::pair{-1, -1});
         CHECK(PaintedPixel(5, 3, 3, 0) == std::pair{-1, -1});
         CHECK(PaintedPixel(5, 3, -3, 0) == std::pair{-1, -1});
