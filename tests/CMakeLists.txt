@@ -19,3 +19,12 @@ if(CGFS_SANITIZE)
   set_tests_properties(window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 
+
+# The code follows .clang-format.
+find_program(CLANG_FORMAT clang-format REQUIRED)
+file(GLOB_RECURSE formatted_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/common/*.h ${PROJECT_SOURCE_DIR}/common/*.cpp
+  ${PROJECT_SOURCE_DIR}/chapter02_basic/*.h ${PROJECT_SOURCE_DIR}/chapter02_basic/*.cpp
+  ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/*.cpp
+  ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${formatted_sources})
