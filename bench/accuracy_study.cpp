@@ -236,7 +236,7 @@ SceneResult Measure(const StudyScene& study, int reps) {
             for (int Sx = 0; Sx < study.size; Sx++)
                 if (!(m.image->At(Sx, Sy) == exact.At(Sx, Sy)) &&
                     m.differing++ < long(kWrongListed))
-                    m.wrong.push_back({Sx - study.size / 2, study.size - study.size / 2 - 1 - Sy});
+                    m.wrong.push_back({CanvasX(study.size, Sx), CanvasY(study.size, Sy)});
     }
     std::fprintf(stderr, "  measured %s\n", study.name.c_str());
     return result;

@@ -27,6 +27,15 @@ void Canvas::PutPixel(int x, int y, Color color) {
     pixels_[static_cast<std::size_t>(ScreenY(Ch_, y)) * Cw_ + ScreenX(Cw_, x)] = color;
 }
 
+long DifferingPixels(const Canvas& a, const Canvas& b) {
+    if (a.Cw() != b.Cw() || a.Ch() != b.Ch())
+        throw std::invalid_argument("canvases of different sizes");
+    long n = 0;
+    for (std::size_t i = 0; i < a.Pixels().size(); ++i)
+        n += !(a.Pixels()[i] == b.Pixels()[i]);
+    return n;
+}
+
 int CanvasX(int Cw, int Sx) {
     return Sx - Cw / 2;
 }

@@ -34,6 +34,9 @@ class Canvas {
     std::vector<Color> pixels_;
 };
 
+// How many pixels of two canvases of one size differ.
+long DifferingPixels(const Canvas& a, const Canvas& b);
+
 // The canvas-to-screen mapping of the book's demo, extended to odd sizes.
 int ScreenX(int Cw, int x);
 int ScreenY(int Ch, int y);

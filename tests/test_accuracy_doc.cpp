@@ -143,13 +143,6 @@ std::string Show(const std::optional<long>& pixels) {
     return pixels ? std::to_string(*pixels) : "refused";
 }
 
-long Differing(const Canvas& a, const Canvas& b) {
-    long n = 0;
-    for (std::size_t i = 0; i < a.Pixels().size(); i++)
-        n += !(a.Pixels()[i] == b.Pixels()[i]);
-    return n;
-}
-
 } // namespace
 
 TEST_CASE("docs/accuracy.md covers every scene and every variant") {
@@ -195,7 +188,7 @@ TEST_SUITE("slow") {
                 if (!CheckRange(variant, scene)) {
                     Canvas canvas(section.size, section.size);
                     RenderVariant(variant, scene, canvas);
-                    now = Differing(canvas, exact);
+                    now = DifferingPixels(canvas, exact);
                 }
                 CHECK(Show(row->second.pixels) == Show(now));
                 // The table at a glance prints the same count.

@@ -53,20 +53,13 @@ Color BookPixel(const Scene& scene, int Cw, int Ch, int x, int y) {
                             1.0, std::numeric_limits<double>::infinity(), scene);
 }
 
-int CountDifferent(const Canvas& p, const Canvas& q) {
-    int n = 0;
-    for (std::size_t i = 0; i < p.Pixels().size(); ++i)
-        n += !(p.Pixels()[i] == q.Pixels()[i]);
-    return n;
-}
-
 // Filtered and unfiltered exact images of one scene, every pixel compared.
 void CheckFilteredEqualsUnfiltered(const Scene& scene, int Cw, int Ch,
                                    ExactStats* stats = nullptr) {
     Canvas filtered(Cw, Ch), unfiltered(Cw, Ch);
     RenderExact(scene, filtered, stats);
     RenderExactUnfiltered(scene, unfiltered);
-    CHECK(CountDifferent(filtered, unfiltered) == 0);
+    CHECK(DifferingPixels(filtered, unfiltered) == 0);
 }
 
 // The hard scenes of the cross-check, each stressing one decision.
@@ -294,7 +287,7 @@ TEST_CASE("exact: the double book gets these wrong, exact gets them right") {
         Canvas exact(64, 64), book(64, 64);
         RenderExact(scene, exact);
         Render<double>(scene, book);
-        const int wrong = CountDifferent(exact, book);
+        const int wrong = DifferingPixels(exact, book);
         CHECK(wrong > 0);
         // Each pixel's true answer is the sign of the book's own b^2 - 4ac in rationals.
         int checked = 0;
@@ -368,7 +361,7 @@ TEST_CASE("exact: bad scenes are refused, out-of-range scenes are settled exactl
     CHECK(stats.pixels_settled_exactly == 256);
     // t is unchanged when every length is scaled: the same image as at scale 1.
     RenderExact(With({{{0, 0, 3}, 1, kRed}, {{1, 0, 4}, 1, kBlue}}), unit);
-    CHECK(CountDifferent(small, unit) == 0);
+    CHECK(DifferingPixels(small, unit) == 0);
 }
 
 TEST_CASE("exact: the filter decides almost every pixel of the Figure 2-10 scene") {
@@ -382,9 +375,9 @@ TEST_CASE("exact: the filter decides almost every pixel of the Figure 2-10 scene
     CHECK(stats.pixels_settled_exactly <= 36);
     // On this scene the book's double is right everywhere: the exact image is Figure 2-11.
     Render<double>(scene, book);
-    CHECK(CountDifferent(exact, book) == 0);
+    CHECK(DifferingPixels(exact, book) == 0);
     const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png");
-    CHECK(CountDifferent(exact, golden) == 0);
+    CHECK(DifferingPixels(exact, golden) == 0);
 }
 
 TEST_CASE("exact: filtered equals unfiltered on the default scene, 64 x 64") {
@@ -430,7 +423,7 @@ TEST_SUITE("slow") {
             Canvas filtered(16, 12), unfiltered(16, 12);
             RenderExact(scaled, filtered);
             RenderExactUnfiltered(unit, unfiltered);
-            CHECK(CountDifferent(filtered, unfiltered) == 0);
+            CHECK(DifferingPixels(filtered, unfiltered) == 0);
         }
     }
 

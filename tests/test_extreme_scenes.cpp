@@ -27,13 +27,6 @@ Scene Extreme(const std::string& name) {
     return LoadSceneFile(kExtremeDir + "/" + name + ".scene");
 }
 
-long Differing(const Canvas& a, const Canvas& b) {
-    long n = 0;
-    for (std::size_t i = 0; i < a.Pixels().size(); i++)
-        n += !(a.Pixels()[i] == b.Pixels()[i]);
-    return n;
-}
-
 // Pixels of the variant's image that differ from the exact one, or kRefused
 // when the variant's range does not hold the scene.
 long WrongPixels(const Variant& variant, const Scene& scene, const Canvas& exact) {
@@ -41,7 +34,7 @@ long WrongPixels(const Variant& variant, const Scene& scene, const Canvas& exact
         return kRefused;
     Canvas canvas(exact.Cw(), exact.Ch());
     RenderVariant(variant, scene, canvas);
-    return Differing(canvas, exact);
+    return DifferingPixels(canvas, exact);
 }
 
 // Measured on x86-64 (SSE float and double, x87 80-bit long double), with
@@ -228,7 +221,7 @@ TEST_SUITE("slow") {
             Canvas filtered(64, 64), unfiltered(64, 64);
             RenderExact(scene, filtered);
             RenderExactUnfiltered(scene, unfiltered);
-            CHECK(Differing(filtered, unfiltered) == 0);
+            CHECK(DifferingPixels(filtered, unfiltered) == 0);
         }
     }
 }

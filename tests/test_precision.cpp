@@ -80,13 +80,6 @@ Scene With(std::vector<Sphere> spheres) {
     return s;
 }
 
-int DifferingPixels(const Canvas& x, const Canvas& y) {
-    int n = 0;
-    for (std::size_t i = 0; i < x.Pixels().size(); i++)
-        n += !(x.Pixels()[i] == y.Pixels()[i]);
-    return n;
-}
-
 } // namespace
 
 TEST_CASE("book in double: Listing 2-5 bit for bit as the demo computes it") {
