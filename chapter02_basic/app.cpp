@@ -10,19 +10,31 @@
 
 namespace cgfs {
 
+namespace {
+
+// Text that cannot be written (a full disk, a closed pipe) is a failure too.
+int FinishOutput(std::ostream& out, std::ostream& err) {
+    out.flush();
+    if (out)
+        return 0;
+    err << "chapter02_basic: error: cannot write to standard output\n";
+    return 1;
+}
+
+} // namespace
+
 int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                  const ShowWindowFn& show_window) {
     Options options;
     try {
         options = ParseCommandLine(args);
     } catch (const UsageError& e) {
-        err << "chapter02_basic: error: " << e.what() << "\n"
-            << "Try 'chapter02_basic --help'.\n";
+        err << "chapter02_basic: error: " << e.what() << " (see --help)\n";
         return 2;
     }
     if (options.help) {
         out << Usage();
-        return 0;
+        return FinishOutput(out, err);
     }
 
     Scene scene;
@@ -46,7 +58,7 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
             err << "chapter02_basic: error: " << e.what() << "\n";
             return 2;
         }
-        return 0;
+        return FinishOutput(out, err);
     }
 
     Canvas canvas(options.Cw, options.Ch);

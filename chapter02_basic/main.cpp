@@ -47,9 +47,14 @@ int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendere
             if (event.kind == WindowEvent::quit || (key && event.key == 'q'))
                 return 0;
             if (key && event.key == 's') {
+                // A failed save is reported, and the window stays open.
                 const std::string name = NextScreenshotName();
-                WriteImage(name, canvas);
-                std::cout << "saved " << name << std::endl;
+                try {
+                    WriteImage(name, canvas);
+                    std::cout << "saved " << name << std::endl;
+                } catch (const ImageFileError& e) {
+                    std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
+                }
             }
             if (key && (event.key == 'p' || event.key == 'f')) {
                 const Variant next =

@@ -56,7 +56,7 @@ void WriteFile(const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
-const std::string kTry = "Try 'chapter02_basic --help'.\n";
+const std::string kTry = " (see --help)\n";
 
 const char* const kScene = "viewport_size = 2 x 1\nprojection_plane_d = 1\n"
                            "background_color = (10, 20, 30)\n"
@@ -134,7 +134,7 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
         CAPTURE(c.message);
         const Run run = RunWith(c.args);
         CHECK(run.status == 2);
-        CHECK(run.err == "chapter02_basic: error: " + c.message + "\n" + kTry);
+        CHECK(run.err == "chapter02_basic: error: " + c.message + kTry);
         CHECK(run.out.empty());
         CHECK_FALSE(run.window_shown);
         CHECK(Listing(dir).empty());
@@ -289,4 +289,20 @@ TEST_CASE("command line: figure_2_10.scene renders like the built-in scene") {
     CHECK(a.Ch() == 600);
     CHECK(a.Pixels() == b.Pixels());
     CHECK(a.Pixels() == ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png").Pixels());
+}
+
+TEST_CASE("command line: text that cannot be written exits 1") {
+    // A stream whose every write fails, as standard output on a full disk does.
+    struct FullDisk : std::streambuf {
+        int overflow(int) override { return traits_type::eof(); }
+    } full;
+    std::ostream out(&full);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"--help"}, std::vector<std::string>{"--probe", "0,0"}}) {
+        out.clear();
+        std::ostringstream err;
+        const int status = RunChapter02(args, out, err, [](auto&&...) { return 0; });
+        CHECK(status == 1);
+        CHECK(err.str() == "chapter02_basic: error: cannot write to standard output\n");
+    }
 }
