@@ -6,7 +6,9 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <climits>
+#include <limits>
 #include <vector>
 
 using namespace cgfs;
@@ -29,6 +31,14 @@ std::pair<int, int> PaintedPixel(int Cw, int Ch, int x, int y) {
             }
     CHECK(count <= 1);
     return found;
+}
+
+// Listing 2-5's place in Render, recording each ray's D instead of intersecting.
+std::vector<Vec3<double>> traced;
+std::pair<double, double> RecordRay(Vec3<double>, Vec3<double> D, const Sphere&) {
+    traced.push_back(D);
+    const double inf = std::numeric_limits<double>::infinity();
+    return {inf, inf};
 }
 
 } // namespace
@@ -84,6 +94,34 @@ TEST_CASE("PutPixel") {
                 for (int h : hits)
                     CHECK(h == 1);
             }
+    }
+    SUBCASE("Render traces one ray per pixel; on odd sizes C = (0, 0) looks at the center") {
+        for (auto [Cw, Ch] : std::vector<std::pair<int, int>>{{5, 3}, {4, 4}, {1, 1}, {2, 7}}) {
+            // V_w = C_w and V_h = C_h make D = (C_x, C_y, d) exactly.
+            Scene one;
+            one.Vw = Cw;
+            one.Vh = Ch;
+            one.spheres = {{{0, 0, 5}, 1, kRed}};
+            Canvas canvas(Cw, Ch);
+            traced.clear();
+            Render<double, RecordRay>(one, canvas);
+            CHECK(traced.size() == static_cast<std::size_t>(Cw * Ch));
+            std::vector<int> hits(static_cast<std::size_t>(Cw * Ch), 0);
+            for (const Vec3<double>& D : traced) {
+                const int Sx = ScreenX(Cw, int(D.x)), Sy = ScreenY(Ch, int(D.y));
+                REQUIRE((Sx >= 0 && Sx < Cw && Sy >= 0 && Sy < Ch));
+                hits[static_cast<std::size_t>(Sy * Cw + Sx)]++;
+            }
+            for (int h : hits)
+                CHECK(h == 1);
+            if (Cw % 2 == 1 && Ch % 2 == 1) {
+                // The middle pixel's ray is the one through the viewport's center.
+                const auto center = std::find(traced.begin(), traced.end(), Vec3<double>(0, 0, 1));
+                REQUIRE(center != traced.end());
+                CHECK(ScreenX(Cw, 0) == Cw / 2);
+                CHECK(ScreenY(Ch, 0) == Ch / 2);
+            }
+        }
     }
     SUBCASE("Render paints all of an odd canvas") {
         Scene empty;
