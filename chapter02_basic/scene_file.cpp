@@ -434,7 +434,8 @@ Scene Parser::Parse() {
     return scene;
 }
 
-// Positionless faults of the whole text: size, emptiness, NUL bytes, UTF-8.
+// Faults of the whole text: size and emptiness (no position), NUL bytes and
+// invalid UTF-8 (at the byte where they start).
 void CheckText(std::string_view text, const std::string& filename) {
     const std::string prefix = filename + ": error: ";
     if (text.size() > kMaxSceneFileBytes)
@@ -447,13 +448,13 @@ void CheckText(std::string_view text, const std::string& filename) {
     int line = 1;
     std::size_t line_start = 0;
     for (std::size_t i = 0; i < text.size();) {
-        const std::string where = " at line " + std::to_string(line) + ", byte " +
-                                  std::to_string(i - line_start + 1) + " of the line";
+        const std::string at = filename + ":" + std::to_string(line) + ":" +
+                               std::to_string(i - line_start + 1) + ": error: ";
         if (text[i] == '\0')
-            throw SceneError(prefix + "the file holds a NUL byte" + where + "; a scene is text");
+            throw SceneError(at + "the file holds a NUL byte; a scene is text");
         const std::size_t n = Utf8Length(text, i);
         if (n == 0)
-            throw SceneError(prefix + "the file is not valid UTF-8" + where);
+            throw SceneError(at + "the file is not valid UTF-8 here");
         if (text[i] == '\n') {
             ++line;
             line_start = i + 1;

@@ -161,10 +161,8 @@ TEST_CASE("command line: scene errors exit 2 with the parser's message and write
          ": error: the file is empty; a scene needs at least viewport_size and "
          "projection_plane_d"},
         {"nul.scene", std::string("viewport_size\0", 14),
-         ": error: the file holds a NUL byte at line 1, byte 14 of the line; a scene is text"},
-        {"latin1.scene", "# caf\xE9\n",
-         ": error: the file is not valid UTF-8 at line 1, byte 6 "
-         "of the line"},
+         ":1:14: error: the file holds a NUL byte; a scene is text"},
+        {"latin1.scene", "# caf\xE9\n", ":1:6: error: the file is not valid UTF-8 here"},
         {"big.scene", std::string(kMaxSceneFileBytes + 10, '\n'),
          ": error: the file is larger than 1 MiB (1048586 bytes); a scene file holds at most "
          "1048576 bytes"},

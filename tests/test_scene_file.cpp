@@ -231,16 +231,15 @@ TEST_CASE("scene file: errors without a position") {
           "t.scene: error: the file is empty; a scene needs at least viewport_size and "
           "projection_plane_d");
     CHECK(MessageOf(std::string(kHeader) + std::string("# a\0b\n", 6)) ==
-          "t.scene: error: the file holds a NUL byte at line 3, byte 4 of the line; a scene is "
-          "text");
+          "t.scene:3:4: error: the file holds a NUL byte; a scene is text");
     CHECK(MessageOf(std::string("viewport_size = 1 x 1 # \xff\n", 25)) ==
-          "t.scene: error: the file is not valid UTF-8 at line 1, byte 25 of the line");
+          "t.scene:1:25: error: the file is not valid UTF-8 here");
     // An overlong encoding of '/', a lone continuation byte, a truncated sequence,
     // a UTF-16 surrogate and a code point above U+10FFFF.
     for (const char* bytes : {"\xC0\xAF", "\x80", "\xE4\xB8", "\xED\xA0\x80", "\xF4\x90\x80\x80"}) {
         CAPTURE(bytes);
         CHECK(MessageOf(std::string("# ") + bytes + "\n") ==
-              "t.scene: error: the file is not valid UTF-8 at line 1, byte 3 of the line");
+              "t.scene:1:3: error: the file is not valid UTF-8 here");
     }
     CHECK(MessageOf(std::string(kMaxSceneFileBytes + 1, ' ')) ==
           "t.scene: error: the file is larger than 1 MiB (1048577 bytes); a scene file holds at "
