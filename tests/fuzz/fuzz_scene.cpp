@@ -1,5 +1,6 @@
 // libFuzzer target: any bytes either parse or raise SceneError; what parses
-// renders at 8 x 8 in the book's formula in double, float and long double.
+// renders at 8 x 8 in every variant, the exact image's filter and GMP included,
+// even where CheckRange would refuse it (out of range must still not crash).
 
 #include "scene_file.h"
 #include "variant.h"
@@ -17,9 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     cgfs::Canvas canvas(8, 8);
-    for (const cgfs::Variant& variant :
-         {cgfs::Variant{}, cgfs::Variant{cgfs::Precision::float_, cgfs::Quadratic::book},
-          cgfs::Variant{cgfs::Precision::long_double, cgfs::Quadratic::book}})
+    for (const cgfs::Variant& variant : cgfs::AllVariants())
         cgfs::RenderVariant(variant, scene, canvas);
     return 0;
 }
