@@ -1,7 +1,8 @@
 include(doctest)
 
-# Every test_*.cpp here; a TEST_SUITE("slow") case gets the label "slow",
-# which the sanitizer pass leaves out.
+# Every test_*.cpp here; a TEST_SUITE("slow") case gets the label "slow" (for
+# `ctest -LE slow` while working). The sanitizer pass runs every case but the
+# cross-checks against the unfiltered exact image (their names say "unfiltered").
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(chapter02_tests main.cpp ${test_sources})
 target_link_libraries(chapter02_tests PRIVATE chapter02 doctest::doctest PkgConfig::stb)
