@@ -3,7 +3,9 @@
 #include "exact_filter.h"
 #include "exact_rational.h"
 
+#include <array>
 #include <limits>
+#include <set>
 
 namespace cgfs {
 
@@ -14,10 +16,23 @@ Color ColorOf(const Scene& scene, int sphere) {
                       : scene.spheres[static_cast<std::size_t>(sphere)].color;
 }
 
+// A sphere with the center and radius of an earlier one never wins Listing 2-4's
+// strict <, yet ties with it on every pixel, and ties go to GMP: leave it out.
+Scene WithoutRepeatedSpheres(const Scene& scene) {
+    Scene kept = scene;
+    kept.spheres.clear();
+    std::set<std::array<double, 4>> seen;
+    for (const Sphere& s : scene.spheres)
+        if (seen.insert({s.center.x, s.center.y, s.center.z, s.radius}).second)
+            kept.spheres.push_back(s);
+    return kept;
+}
+
 } // namespace
 
 // Listing 2-2's loops and PutPixel, as in render.h; the filter first, GMP when it cannot decide.
-void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats) {
+void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats) {
+    const Scene scene = WithoutRepeatedSpheres(all_spheres);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const ExactScene exact(scene, Cw, Ch);
     const bool filtered = ExactFilter::Applies(scene, Cw, Ch);

@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -386,6 +388,23 @@ TEST_CASE("exact: filtered equals unfiltered on the default scene, 64 x 64") {
     CHECK(stats.pixels == 4096);
     CHECK(stats.pixels_settled_exactly >= 1); // (0, 0) is tangent to the red sphere
     CHECK(stats.pixels_settled_exactly <= 4);
+}
+
+TEST_CASE("exact: a repeated sphere is left out, not settled in GMP") {
+    // The blue copy of the red sphere never wins TraceRay's strict <; left out, the
+    // filter needs GMP only as often as for the scene written without it.
+    Canvas filtered(32, 32), unfiltered(32, 32), without_copy(32, 32);
+    ExactStats stats, stats_without_copy;
+    RenderExact(Duplicates(), filtered, &stats);
+    RenderExactUnfiltered(Duplicates(), unfiltered);
+    RenderExact(With({Duplicates().spheres[0], Duplicates().spheres[2]}), without_copy,
+                &stats_without_copy);
+    CHECK(DifferingPixels(filtered, unfiltered) == 0);
+    CHECK(DifferingPixels(filtered, without_copy) == 0);
+    CHECK(stats.pixels_settled_exactly == stats_without_copy.pixels_settled_exactly);
+    CHECK(stats.pixels_settled_exactly < 10);
+    CHECK(std::count(filtered.Pixels().begin(), filtered.Pixels().end(), kBlue) == 0);
+    CHECK(std::count(filtered.Pixels().begin(), filtered.Pixels().end(), kRed) > 100);
 }
 
 TEST_SUITE("slow") {
