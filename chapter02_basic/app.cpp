@@ -23,6 +23,13 @@ int FinishOutput(std::ostream& out, std::ostream& err) {
 
 } // namespace
 
+double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas) {
+    const auto start = std::chrono::steady_clock::now();
+    RenderVariant(variant, scene, canvas);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
 int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                  const ShowWindowFn& show_window) {
     Options options;
@@ -62,13 +69,10 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
     }
 
     Canvas canvas(options.Cw, options.Ch);
-    const auto start = std::chrono::steady_clock::now();
-    RenderVariant(options.variant, scene, canvas);
-    const std::chrono::duration<double, std::milli> render_ms =
-        std::chrono::steady_clock::now() - start;
+    const double render_ms = TimedRender(options.variant, scene, canvas);
 
     if (!options.output)
-        return show_window(scene, options, canvas, render_ms.count());
+        return show_window(scene, options, canvas, render_ms);
     try {
         WriteImage(*options.output, canvas);
     } catch (const ImageFileError& e) {

@@ -4,6 +4,7 @@
 #include "canvas.h"
 #include "command_line.h"
 #include "scene.h"
+#include "variant.h"
 
 #include <functional>
 #include <iosfwd>
@@ -16,6 +17,9 @@ namespace cgfs {
 // quits; returns the exit status.
 using ShowWindowFn =
     std::function<int(const Scene&, const Options&, const Canvas&, double render_ms)>;
+
+// RenderVariant, returning how long it took in milliseconds (for the title).
+double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas);
 
 // Exit status: 0 success, 1 a failure to write or display, 2 bad input.
 int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,

@@ -7,7 +7,6 @@
 #include "variant.h"
 #include "window.h"
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -23,13 +22,6 @@ std::string NextScreenshotName() {
         if (!std::filesystem::exists(name))
             return name;
     }
-}
-
-double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas) {
-    const auto start = std::chrono::steady_clock::now();
-    RenderVariant(variant, scene, canvas);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
 }
 
 int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendered,
