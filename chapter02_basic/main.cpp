@@ -64,9 +64,8 @@ int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendere
             if (event.kind == WindowEvent::mouse_move) {
                 const int x = CanvasX(canvas.Cw(), event.Sx);
                 const int y = CanvasY(canvas.Ch(), event.Sy);
-                const bool on_canvas = x >= canvas.XBegin() && x < canvas.XEnd() &&
-                                       y >= canvas.YBegin() && y < canvas.YEnd();
-                mouse = on_canvas ? std::optional(std::pair{x, y}) : std::nullopt;
+                mouse = OnCanvas(canvas.Cw(), canvas.Ch(), x, y) ? std::optional(std::pair{x, y})
+                                                                 : std::nullopt;
             }
             under_mouse = mouse ? ProbeSummary(Probe(scene, canvas.Cw(), canvas.Ch(), mouse->first,
                                                      mouse->second, variant),

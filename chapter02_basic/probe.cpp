@@ -237,14 +237,14 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
 } // namespace
 
 void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
-    const int x_begin = -(Cw / 2), x_end = Cw - Cw / 2;
+    if (OnCanvas(Cw, Ch, x, y))
+        return;
+    const int x_begin = -(Cw / 2), x_end = Cw - Cw / 2; // for the message
     const int y_begin = -(Ch / 2), y_end = Ch - Ch / 2;
-    if (x < x_begin || x >= x_end || y < y_begin || y >= y_end)
-        throw UsageError("--probe " + std::to_string(x) + "," + std::to_string(y) +
-                         ": not on the " + std::to_string(Cw) + "x" + std::to_string(Ch) +
-                         " canvas, where C_x runs " + std::to_string(x_begin) + ".." +
-                         std::to_string(x_end - 1) + " and C_y " + std::to_string(y_begin) + ".." +
-                         std::to_string(y_end - 1));
+    throw UsageError("--probe " + std::to_string(x) + "," + std::to_string(y) + ": not on the " +
+                     std::to_string(Cw) + "x" + std::to_string(Ch) + " canvas, where C_x runs " +
+                     std::to_string(x_begin) + ".." + std::to_string(x_end - 1) + " and C_y " +
+                     std::to_string(y_begin) + ".." + std::to_string(y_end - 1));
 }
 
 ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {

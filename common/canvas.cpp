@@ -20,9 +20,13 @@ int ScreenY(int Ch, int y) {
     return (Ch - Ch / 2) - 1 - y;
 }
 
+bool OnCanvas(int Cw, int Ch, int x, int y) {
+    return x >= -(Cw / 2) && x < Cw - Cw / 2 && y >= -(Ch / 2) && y < Ch - Ch / 2;
+}
+
 void Canvas::PutPixel(int x, int y, Color color) {
     // Compare before mapping so that no x or y, however large, can overflow.
-    if (x < XBegin() || x >= XEnd() || y < YBegin() || y >= YEnd())
+    if (!OnCanvas(Cw_, Ch_, x, y))
         return;
     pixels_[static_cast<std::size_t>(ScreenY(Ch_, y)) * Cw_ + ScreenX(Cw_, x)] = color;
 }

@@ -15,13 +15,6 @@ class Canvas {
     int Cw() const { return Cw_; }
     int Ch() const { return Ch_; }
 
-    // Canvas coordinates span x in [-floor(Cw/2), ceil(Cw/2)) and likewise y
-    // (docs/chapter02.md, "Canvas to screen"); these are the loop bounds.
-    int XBegin() const { return -(Cw_ / 2); }
-    int XEnd() const { return Cw_ - Cw_ / 2; }
-    int YBegin() const { return -(Ch_ / 2); }
-    int YEnd() const { return Ch_ - Ch_ / 2; }
-
     // Does nothing outside the canvas, as in Chapter 1.
     void PutPixel(int x, int y, Color color);
 
@@ -36,6 +29,10 @@ class Canvas {
 
 // How many pixels of two canvases of one size differ.
 long DifferingPixels(const Canvas& a, const Canvas& b);
+
+// Canvas coordinates span x in [-floor(Cw/2), ceil(Cw/2)) and likewise y
+// (docs/chapter02.md, "Canvas to screen"), the bounds of Listing 2-2's loops.
+bool OnCanvas(int Cw, int Ch, int x, int y);
 
 // The canvas-to-screen mapping of the book's demo, extended to odd sizes.
 int ScreenX(int Cw, int x);

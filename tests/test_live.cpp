@@ -19,6 +19,13 @@ TEST_CASE("window keys") {
         v = NextPrecision(v, scene);
         CHECK(v == Variant{Precision::float_, Quadratic::stable});
     }
+    SUBCASE("P skips a precision whose range cannot hold the scene") {
+        Scene tiny = scene;
+        tiny.spheres.push_back({{0, 0, 5}, 1e-25, {1, 2, 3}}); // below float's range
+        REQUIRE(CheckRange(Variant{Precision::float_, Quadratic::book}, tiny));
+        const Variant exact{Precision::exact, Quadratic::book};
+        CHECK(NextPrecision(exact, tiny) == Variant{Precision::double_, Quadratic::book});
+    }
     SUBCASE("F switches the formula; the exact image has none") {
         CHECK(NextQuadratic(Variant{}) == Variant{Precision::double_, Quadratic::stable});
         CHECK(NextQuadratic(Variant{Precision::double_, Quadratic::stable}) == Variant{});

@@ -144,3 +144,17 @@ TEST_CASE("canvas coordinates from screen coordinates") {
     CHECK(CanvasY(600, 0) == 299);
     CHECK(CanvasY(5, 4) == -2);
 }
+
+TEST_CASE("OnCanvas") {
+    // [-floor(C/2), ceil(C/2)) on each axis: 5 x 3 spans x in -2..2, y in -1..1.
+    CHECK(OnCanvas(5, 3, -2, -1));
+    CHECK(OnCanvas(5, 3, 2, 1));
+    CHECK_FALSE(OnCanvas(5, 3, 3, 0));
+    CHECK_FALSE(OnCanvas(5, 3, -3, 0));
+    CHECK_FALSE(OnCanvas(5, 3, 0, 2));
+    CHECK_FALSE(OnCanvas(5, 3, 0, -2));
+    CHECK(OnCanvas(600, 600, -300, 299));
+    CHECK_FALSE(OnCanvas(600, 600, 300, 0));
+    CHECK_FALSE(OnCanvas(600, 600, 0, -301));
+    CHECK_FALSE(OnCanvas(600, 600, INT_MIN, INT_MAX));
+}
