@@ -9,13 +9,14 @@
 namespace cgfs {
 
 // Listing 2-4 (Table 2-1): the color of the nearest sphere hit with t in
-// [t_min, t_max], or the background. IntersectRaySphere picks the variant.
-template <typename T = double, auto IntersectRaySphere = cgfs::IntersectRaySphere<T>>
+// [t_min, t_max], or the background. A template so that the same lines run in
+// float, double and long double; Intersect picks Listing 2-5 or a variant.
+template <typename T = double, auto Intersect = IntersectRaySphere<T>>
 Color TraceRay(Vec3<T> O, Vec3<T> D, T t_min, T t_max, const Scene& scene) {
     T closest_t = std::numeric_limits<T>::infinity();
     const Sphere* closest_sphere = nullptr;
     for (const Sphere& sphere : scene.spheres) {
-        auto [t1, t2] = IntersectRaySphere(O, D, sphere);
+        auto [t1, t2] = Intersect(O, D, sphere);
         if (t_min <= t1 && t1 <= t_max && t1 < closest_t) {
             closest_t = t1;
             closest_sphere = &sphere;

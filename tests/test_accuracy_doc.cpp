@@ -1,9 +1,9 @@
 // docs/accuracy.md, written by bench/accuracy_study: every pixel count it prints
 // must be what the code renders now (its timings are not checked).
 
-#include "exact_render.h"
-#include "scene_file.h"
-#include "variant.h"
+#include "program/scene_file.h"
+#include "variants/exact_render.h"
+#include "variants/variant.h"
 
 #include <doctest/doctest.h>
 

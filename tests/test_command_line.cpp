@@ -1,10 +1,10 @@
 // The program in-process: usage errors, scene errors and write failures give
 // their message and status and leave no file; a scene file renders as it parses.
 
-#include "app.h"
 #include "image_file.h"
+#include "program/app.h"
+#include "program/scene_file.h"
 #include "render.h"
-#include "scene_file.h"
 
 #include "fresh_folder.h"
 

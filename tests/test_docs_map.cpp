@@ -3,7 +3,7 @@
 // every label and listing has an entry, every cited test and file exists, and
 // the probe output it quotes is what the probe prints now.
 
-#include "app.h"
+#include "program/app.h"
 
 #include <doctest/doctest.h>
 

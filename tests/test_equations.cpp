@@ -3,7 +3,7 @@
 #include "canvas_to_viewport.h"
 #include "intersect_ray_sphere.h"
 #include "ray.h"
-#include "ray_meets_sphere.h"
+#include "variants/quadratic_coefficients.h"
 
 #include <doctest/doctest.h>
 
@@ -123,7 +123,7 @@ TEST_CASE("E8") {
 TEST_CASE("E9") {
     // CO = O - C; <CO + tD, CO + tD> = r^2, and it equals the E8 form.
     const V3 O(0.5, -0.25, -1);
-    const V3 CO = RayMeetsSphere(O, kRedRay, kRed).CO;
+    const V3 CO = QuadraticCoefficients(O, kRedRay, kRed).CO;
     CHECK(CO == V3(0.5, 0.75, -4));
     auto [t1, t2] = IntersectRaySphere(O, kRedRay, kRed);
     for (double t : {t1, t2, 0.0, 2.5}) {
@@ -147,11 +147,11 @@ TEST_CASE("E10") {
 
 TEST_CASE("E11") {
     // a = <D, D>, b = 2 <CO, D>, c = <CO, CO> - r^2
-    const auto q = RayMeetsSphere(O0, Dz, kAhead);
+    const auto q = QuadraticCoefficients(O0, Dz, kAhead);
     CHECK(q.a == 1);
     CHECK(q.b == -6);
     CHECK(q.c == 8);
-    const auto q2 = RayMeetsSphere(V3(1, 0, 0), V3(1, 2, 2), Sphere{{0, 0, 4}, 2, {}});
+    const auto q2 = QuadraticCoefficients(V3(1, 0, 0), V3(1, 2, 2), Sphere{{0, 0, 4}, 2, {}});
     CHECK(q2.CO == V3(1, 0, -4));
     CHECK(q2.a == 9);
     CHECK(q2.b == -14);
@@ -160,7 +160,7 @@ TEST_CASE("E11") {
 
 TEST_CASE("E12") {
     // a t^2 + b t + c = 0 holds at both roots IntersectRaySphere returns.
-    const auto q = RayMeetsSphere(O0, kRedRay, kRed);
+    const auto q = QuadraticCoefficients(O0, kRedRay, kRed);
     auto [t1, t2] = IntersectRaySphere(O0, kRedRay, kRed);
     for (double t : {t1, t2})
         CHECK(q.a * t * t + q.b * t + q.c == doctest::Approx(0.0).epsilon(1e-12).scale(1));
@@ -173,7 +173,7 @@ TEST_CASE("E13") {
     CHECK(t1 == 4);
     CHECK(t2 == 2);
     // The roots are exactly those of the coefficients of E11, bit for bit.
-    const auto q = RayMeetsSphere(O0, kRedRay, kRed);
+    const auto q = QuadraticCoefficients(O0, kRedRay, kRed);
     const double disc = q.b * q.b - 4 * q.a * q.c;
     auto [r1, r2] = IntersectRaySphere(O0, kRedRay, kRed);
     CHECK(r1 == (-q.b + std::sqrt(disc)) / (2 * q.a));
@@ -188,7 +188,7 @@ TEST_CASE("Figure 2-8") {
     CHECK(m2 == inf);
     // One double solution: tangent at (0, 0, 5) (b^2 - 4ac = 0 exactly).
     const Sphere tangent{{1, 0, 5}, 1, {}};
-    const auto q = RayMeetsSphere(O0, Dz, tangent);
+    const auto q = QuadraticCoefficients(O0, Dz, tangent);
     CHECK(q.b * q.b - 4 * q.a * q.c == 0);
     auto [s1, s2] = IntersectRaySphere(O0, Dz, tangent);
     CHECK(s1 == 5);

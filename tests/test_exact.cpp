@@ -1,11 +1,11 @@
 // The exact image (docs/exact.md): hard cases with known answers, the filter
 // against the unfiltered GMP path on whole images, and how often the filter decides.
 
-#include "exact_filter.h"
-#include "exact_rational.h"
-#include "exact_render.h"
 #include "image_file.h"
 #include "render.h"
+#include "variants/exact_filter.h"
+#include "variants/exact_rational.h"
+#include "variants/exact_render.h"
 
 #include <doctest/doctest.h>
 

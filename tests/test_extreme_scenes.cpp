@@ -2,9 +2,9 @@
 // pixels each variant gets wrong against the exact image, and the exact facts
 // each scene was built on (docs/accuracy.md).
 
-#include "exact_render.h"
-#include "scene_file.h"
-#include "variant.h"
+#include "program/scene_file.h"
+#include "variants/exact_render.h"
+#include "variants/variant.h"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,6 @@
 // The window's live controls: what P and F switch to, and what the title says.
 
-#include "live.h"
+#include "program/live.h"
 
 #include <doctest/doctest.h>
 

@@ -1,14 +1,14 @@
 // --precision: book in double is the demo's arithmetic bit for bit, no FMA,
 // each precision's stated range (docs/precision.md) and RenderVariant.
 
-#include "app.h"
 #include "canvas_to_viewport.h"
 #include "image_file.h"
 #include "intersect_ray_sphere.h"
-#include "intersect_ray_sphere_stable.h"
-#include "ray_meets_sphere.h"
+#include "program/app.h"
 #include "render.h"
-#include "variant.h"
+#include "variants/intersect_ray_sphere_stable.h"
+#include "variants/quadratic_coefficients.h"
+#include "variants/variant.h"
 
 #include <doctest/doctest.h>
 #include <gmpxx.h>
@@ -89,7 +89,7 @@ TEST_CASE("book in double: Listing 2-5 bit for bit as the demo computes it") {
         const Sphere sphere{{C[0], C[1], C[2]}, r, {0, 0, 0}};
         const Vec3<double> o(O[0], O[1], O[2]), d(D[0], D[1], D[2]);
         const DemoValues demo = DemoIntersectRaySphere(O, D, C, r);
-        const RaySphereQuadratic<double> abc = RayMeetsSphere(o, d, sphere);
+        const RaySphereQuadratic<double> abc = QuadraticCoefficients(o, d, sphere);
         const std::pair<double, double> roots = IntersectRaySphere(o, d, sphere);
         const double t1 = roots.first, t2 = roots.second;
         cases++;
@@ -176,7 +176,8 @@ TEST_CASE("no fused multiply-add: -ffp-contract=off and no FMA target") {
     CHECK(x * x - y == 0.0);
     // The same in Listing 2-5's own b*b - 4*a*c: a = 1, b = 2x, c = y, disc = 4(x^2 - y).
     const Sphere sphere{{0, 0, -x}, std::sqrt(x * x - y + 0x1p-60), {0, 0, 0}};
-    const RaySphereQuadratic<double> abc = RayMeetsSphere<double>({0, 0, 0}, {0, 0, 1}, sphere);
+    const RaySphereQuadratic<double> abc =
+        QuadraticCoefficients<double>({0, 0, 0}, {0, 0, 1}, sphere);
     CHECK(abc.b * abc.b - 4 * abc.a * abc.c == Op(Op(abc.b * abc.b) - Op(Op(4 * abc.a) * abc.c)));
 }
 
@@ -214,7 +215,7 @@ TEST_CASE("float's range: its ends are where b*b underflows and 4ac overflows") 
         scene.Vw = scene.Vh = scene.d = v;
         const Vec3<float> D = CanvasToViewport<float>(-Cw / 2, -Cw / 2, Cw, Cw, scene);
         const Sphere sphere{{v, v, -double(v)}, v, {0, 0, 0}};
-        return RayMeetsSphere<float>({0, 0, 0}, D, sphere);
+        return QuadraticCoefficients<float>({0, 0, 0}, D, sphere);
     };
     const RaySphereQuadratic<float> big = worst(1e9f, 16384);
     CHECK(std::isfinite(big.b * big.b));
@@ -226,7 +227,7 @@ TEST_CASE("float's range: its ends are where b*b underflows and 4ac overflows") 
         Scene scene;
         scene.Vw = scene.Vh = scene.d = m;
         const Vec3<float> D = CanvasToViewport<float>(-1, 0, 16384, 16384, scene);
-        return RayMeetsSphere<float>({0, 0, 0}, D, {{m, 0, 0}, m, {0, 0, 0}}).b;
+        return QuadraticCoefficients<float>({0, 0, 0}, D, {{m, 0, 0}, m, {0, 0, 0}}).b;
     };
     const float b = smallest_b(float(StatedRange(Precision::float_).min));
     CHECK(std::isnormal(b * b));
@@ -243,7 +244,7 @@ TEST_CASE("double's range: the parser's extremes on a 16384 canvas stay finite a
     const Vec3<double> D = CanvasToViewport<double>(-8192, -8192, 16384, 16384, big);
     CHECK(D.x == -5e29);
     const Sphere far{{1e30, 1e30, -1e30}, 1e30, {0, 0, 0}};
-    const RaySphereQuadratic<double> q = RayMeetsSphere<double>({0, 0, 0}, D, far);
+    const RaySphereQuadratic<double> q = QuadraticCoefficients<double>({0, 0, 0}, D, far);
     CHECK(std::isfinite(q.b * q.b - 4 * q.a * q.c));
     CHECK(q.b * q.b < 1e122);
     CHECK(4 * q.a * q.c < 1e122);
@@ -253,7 +254,7 @@ TEST_CASE("double's range: the parser's extremes on a 16384 canvas stay finite a
     small.Vw = small.Vh = small.d = 1e-30;
     const Vec3<double> d = CanvasToViewport<double>(-1, 0, 16384, 16384, small);
     const Sphere tiny{{1e-30, 0, 0}, 1e-30, {0, 0, 0}};
-    const RaySphereQuadratic<double> p = RayMeetsSphere<double>({0, 0, 0}, d, tiny);
+    const RaySphereQuadratic<double> p = QuadraticCoefficients<double>({0, 0, 0}, d, tiny);
     CHECK(std::isnormal(p.b * p.b));
     CHECK(p.b * p.b > 1e-129);
     CHECK(p.c == 0); // the camera on the surface: 1e-60 - 1e-60

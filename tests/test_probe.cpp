@@ -1,11 +1,11 @@
 // --probe X,Y: its numbers for known pixels, its option forms, and its choice
 // against TraceRay's.
 
-#include "app.h"
-#include "exact_render.h"
-#include "intersect_ray_sphere_stable.h"
-#include "probe.h"
+#include "program/app.h"
 #include "trace_ray.h"
+#include "variants/exact_render.h"
+#include "variants/intersect_ray_sphere_stable.h"
+#include "variants/probe.h"
 
 #include <doctest/doctest.h>
 

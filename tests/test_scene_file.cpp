@@ -1,8 +1,8 @@
 // Scene files (docs/scenes.md): what parses, and the exact message for every bad input.
 
 #include "image_file.h"
+#include "program/scene_file.h"
 #include "render.h"
-#include "scene_file.h"
 
 #include "fresh_folder.h"
 

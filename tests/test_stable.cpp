@@ -4,8 +4,8 @@
 
 #include "canvas_to_viewport.h"
 #include "intersect_ray_sphere.h"
-#include "intersect_ray_sphere_stable.h"
-#include "variant.h"
+#include "variants/intersect_ray_sphere_stable.h"
+#include "variants/variant.h"
 
 #include <doctest/doctest.h>
 #include <gmpxx.h>
@@ -215,7 +215,7 @@ TEST_CASE("StableRoots: the book's order, t1 the larger, and (0, 0) when q = 0")
     const double inf = std::numeric_limits<double>::infinity();
     CHECK(IntersectRaySphereStable<double>({0, 0, 0}, {0, 1, 0}, ahead) == std::pair{inf, inf});
     // The stable discriminant is b^2 - 4ac: 4a (r^2 - |l|^2) = 4 (1 - 0) here.
-    const auto abc = RayMeetsSphere<double>({0, 0, 0}, {0, 0, 1}, ahead);
+    const auto abc = QuadraticCoefficients<double>({0, 0, 0}, {0, 0, 1}, ahead);
     CHECK(StableDiscriminant(abc, Vec3<double>(0, 0, 1), ahead) == 4.0);
     CHECK(abc.b * abc.b - 4 * abc.a * abc.c == 4.0);
 }
@@ -283,7 +283,7 @@ TEST_CASE("b^2 ~ 4ac: the book's discriminant loses digits as a small sphere rec
         const Vec3<double> D(0.1, 0.2, 1);
         const Sphere sphere = SphereAlong(D, Z / std::sqrt(dot(D, D)), 1, 0.5, {1, 0, 0});
         const ExactQuadratic e = ExactOf(O, D, sphere);
-        const auto abc = RayMeetsSphere(O, D, sphere);
+        const auto abc = QuadraticCoefficients(O, D, sphere);
         const mpf_class exact = F(e.disc);
         const mpf_class book_error = Error(abc.b * abc.b - 4 * abc.a * abc.c, exact);
         const mpf_class stable_error = Error(StableDiscriminant(abc, D, sphere), exact);
@@ -303,7 +303,7 @@ TEST_CASE("b^2 ~ 4ac: the book's discriminant loses digits as a small sphere rec
     const Vec3<double> D(0.1, 0.2, 1);
     const Sphere far = SphereAlong(D, 1e8 / std::sqrt(dot(D, D)), 1, 0.5, {1, 0, 0});
     const ExactQuadratic e = ExactOf(O, D, far);
-    const auto abc = RayMeetsSphere(O, D, far);
+    const auto abc = QuadraticCoefficients(O, D, far);
     CHECK(ToDouble(Error(abc.b * abc.b - 4 * abc.a * abc.c, F(e.disc)) / F(e.disc)) > 0.01);
     CHECK(ToDouble(Error(StableDiscriminant(abc, D, far), F(e.disc)) / F(e.disc)) < 1e-7);
 }
@@ -317,7 +317,7 @@ TEST_CASE("c ~ 0: near the surface the book's small root loses digits, the stabl
         const Sphere sphere{{0, 0, r + h}, r, {0, 0, 0}};
         const ExactQuadratic e = ExactOf(O, D, sphere);
         const ExactRoots exact = RootsOf(e);
-        const auto abc = RayMeetsSphere(O, D, sphere);
+        const auto abc = QuadraticCoefficients(O, D, sphere);
         REQUIRE(F(e.c) == F(Exact(abc.c))); // c has no rounding error here
         const auto [s1, s2] = IntersectRaySphereStable(O, D, sphere);
         const auto [b1, b2] = IntersectRaySphere(O, D, sphere);
@@ -375,7 +375,7 @@ TEST_CASE("tangent rays: an exact tangent is a hit with one double root") {
         const T t = T(z) / D.z;
         CHECK(IntersectRaySphere(O, D, sphere) == std::pair{t, t});
         CHECK(IntersectRaySphereStable(O, D, sphere) == std::pair{t, t});
-        CHECK(StableDiscriminant(RayMeetsSphere(O, D, sphere), D, sphere) == 0);
+        CHECK(StableDiscriminant(QuadraticCoefficients(O, D, sphere), D, sphere) == 0);
     };
     for (int j : {-20, -3, 0, 5, 20}) {
         check(0.0f, 1, 3, j);
@@ -399,7 +399,7 @@ TEST_CASE("tangent rays: an exact tangent is a hit with one double root") {
         const auto [b1, b2] = IntersectRaySphere(O, D, sphere);
         CHECK(b1 == b2);
         CHECK(b1 == doctest::Approx(12 * k / 13).epsilon(1e-15));
-        const double disc = StableDiscriminant(RayMeetsSphere(O, D, sphere), D, sphere);
+        const double disc = StableDiscriminant(QuadraticCoefficients(O, D, sphere), D, sphere);
         CHECK(Error(disc, 0) <= StableDiscriminantBound<double>(e));
         const auto [s1, s2] = IntersectRaySphereStable(O, D, sphere);
         if (disc >= 0)

@@ -2,8 +2,8 @@
 // renders at 8 x 8 in every variant, the exact image's filter and GMP included,
 // even where CheckRange would refuse it (out of range must still not crash).
 
-#include "scene_file.h"
-#include "variant.h"
+#include "program/scene_file.h"
+#include "variants/variant.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // --quadratic stable: Listing 2-5's roots without cancellation (docs/precision.md).
 
-#include "ray_meets_sphere.h"
+#include "quadratic_coefficients.h"
 #include "scene.h"
 #include "vec3.h"
 
@@ -40,7 +40,7 @@ template <typename T = double>
 std::pair<T, T> IntersectRaySphereStable(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
     const T inf = std::numeric_limits<T>::infinity();
 
-    const RaySphereQuadratic<T> abc = RayMeetsSphere(O, D, sphere);
+    const RaySphereQuadratic<T> abc = QuadraticCoefficients(O, D, sphere);
     const T discriminant = StableDiscriminant(abc, D, sphere);
     if (discriminant < 0) {
         return {inf, inf};

@@ -4,7 +4,7 @@
 #include "canvas.h"
 #include "command_line.h"
 #include "scene.h"
-#include "variant.h"
+#include "variants/variant.h"
 
 #include <functional>
 #include <iosfwd>

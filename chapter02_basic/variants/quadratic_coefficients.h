@@ -13,7 +13,7 @@ template <typename T> struct RaySphereQuadratic {
 };
 
 template <typename T>
-RaySphereQuadratic<T> RayMeetsSphere(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
+RaySphereQuadratic<T> QuadraticCoefficients(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
     const T r = T(sphere.radius);
     const Vec3<T> CO = O - Vec3<T>(sphere.center);
     return {CO, dot(D, D), 2 * dot(CO, D), dot(CO, CO) - r * r};

@@ -4,8 +4,8 @@
 
 #include "canvas.h"
 #include "canvas_to_viewport.h"
-#include "command_line.h"
-#include "ray_meets_sphere.h"
+#include "program/command_line.h"
+#include "quadratic_coefficients.h"
 #include "scene.h"
 #include "variant.h"
 
@@ -67,7 +67,7 @@ PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& sphere = scene.spheres[i];
         SphereProbe<T> s{};
-        s.quadratic = RayMeetsSphere(p.O, p.D, sphere);
+        s.quadratic = QuadraticCoefficients(p.O, p.D, sphere);
         s.discriminant = Discriminant(s.quadratic, p.D, sphere);
         std::tie(s.t1, s.t2) = IntersectRaySphere(p.O, p.D, sphere);
         s.t1_in_range = p.t_min <= s.t1 && s.t1 <= p.t_max;

@@ -3,7 +3,7 @@
 // which variant a key switches to, and what the title says.
 
 #include "scene.h"
-#include "variant.h"
+#include "variants/variant.h"
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // The options of chapter02_basic; see Usage() or --help.
 
-#include "variant.h"
+#include "variants/variant.h"
 
 #include <optional>
 #include <stdexcept>

@@ -1,9 +1,9 @@
 #include "app.h"
 
 #include "image_file.h"
-#include "probe.h"
 #include "scene_file.h"
-#include "variant.h"
+#include "variants/probe.h"
+#include "variants/variant.h"
 
 #include <chrono>
 #include <ostream>
