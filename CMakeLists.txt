@@ -23,7 +23,8 @@ endif()
 find_package(glm REQUIRED)
 find_package(SDL2 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb) # stb_image reads PNGs back for the tests
+find_package(PNG REQUIRED) # libpng writes PNGs row by row
 pkg_check_modules(gmpxx REQUIRED IMPORTED_TARGET gmpxx) # exact arithmetic for --precision exact
 
 add_subdirectory(common)

@@ -1,19 +1,32 @@
 #include "image_file.h"
 
-#include <stb_image.h>
-#include <stb_image_write.h>
+#include "printable.h"
 
+#include <png.h>
+#include <stb_image.h>
+
+#include <atomic>
 #include <cerrno>
+#include <climits>
+#include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
+#include <functional>
 #include <memory>
+#include <new>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace cgfs {
 
 namespace {
+
+static_assert(sizeof(Color) == 3, "a canvas row is its RGB bytes, written as they are");
+
+// Where encoded bytes go: a file descriptor or a string.
+using Sink = std::function<void(const unsigned char*, std::size_t)>;
 
 std::string Lowercase(std::string s) {
     for (char& c : s)
@@ -26,26 +39,90 @@ std::string Reason(int error) {
     return std::strerror(error);
 }
 
-std::string RGBBytes(const Canvas& canvas) {
-    std::string bytes;
-    bytes.reserve(canvas.Pixels().size() * 3);
-    for (Color c : canvas.Pixels()) {
-        bytes.push_back(static_cast<char>(c.r));
-        bytes.push_back(static_cast<char>(c.g));
-        bytes.push_back(static_cast<char>(c.b));
+const unsigned char* Row(const Canvas& canvas, int Sy) {
+    return reinterpret_cast<const unsigned char*>(canvas.Pixels().data() +
+                                                  static_cast<std::size_t>(Sy) *
+                                                      static_cast<std::size_t>(canvas.Cw()));
+}
+
+void EncodePPM(const Canvas& canvas, const Sink& sink) {
+    const std::string header =
+        "P6\n" + std::to_string(canvas.Cw()) + " " + std::to_string(canvas.Ch()) + "\n255\n";
+    sink(reinterpret_cast<const unsigned char*>(header.data()), header.size());
+    for (int Sy = 0; Sy < canvas.Ch(); ++Sy)
+        sink(Row(canvas, Sy), static_cast<std::size_t>(canvas.Cw()) * 3);
+}
+
+// libpng reports errors by longjmp; the sink's exception waits here meanwhile.
+struct PngContext {
+    const Sink* sink;
+    std::exception_ptr error;
+    std::string message;
+};
+
+void PngWrite(png_structp png, png_bytep data, png_size_t size) {
+    auto* context = static_cast<PngContext*>(png_get_io_ptr(png));
+    try {
+        (*context->sink)(data, size);
+    } catch (...) {
+        context->error = std::current_exception();
     }
-    return bytes;
+    if (context->error)
+        png_error(png, "write failed");
 }
 
-void AppendToString(void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                               static_cast<std::size_t>(size));
+void PngFlush(png_structp) {}
+
+[[noreturn]] void PngFail(png_structp png, png_const_charp message) {
+    static_cast<PngContext*>(png_get_error_ptr(png))->message = message;
+    png_longjmp(png, 1);
 }
 
-void WriteAll(int fd, const std::string& bytes, const std::string& path) {
+void PngWarn(png_structp, png_const_charp) {}
+
+// Row by row, so that only one row of encoder state exists beside the canvas.
+void EncodePNG(const Canvas& canvas, const Sink& sink) {
+    PngContext context{&sink, nullptr, ""};
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, PngFail, PngWarn);
+    if (png == nullptr)
+        throw std::bad_alloc();
+    png_infop info = png_create_info_struct(png);
+    if (info == nullptr) {
+        png_destroy_write_struct(&png, nullptr);
+        throw std::bad_alloc();
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        if (context.error)
+            std::rethrow_exception(context.error);
+        if (context.message.find("emory") != std::string::npos)
+            throw std::bad_alloc();
+        throw ImageFileError("PNG encoding failed: " + context.message);
+    }
+    png_set_write_fn(png, &context, PngWrite, PngFlush);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(canvas.Cw()),
+                 static_cast<png_uint_32>(canvas.Ch()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    // A low level: flat-colored renders compress well anyway, and big ones encode fast.
+    png_set_compression_level(png, 3);
+    png_write_info(png, info);
+    for (int Sy = 0; Sy < canvas.Ch(); ++Sy)
+        png_write_row(png, Row(canvas, Sy));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+}
+
+void Encode(ImageFormat format, const Canvas& canvas, const Sink& sink) {
+    if (format == ImageFormat::ppm)
+        EncodePPM(canvas, sink);
+    else
+        EncodePNG(canvas, sink);
+}
+
+void WriteAll(int fd, const unsigned char* data, std::size_t size, const std::string& path) {
     std::size_t done = 0;
-    while (done < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    while (done < size) {
+        const ssize_t n = ::write(fd, data + done, size - done);
         if (n < 0 && errno == EINTR)
             continue;
         if (n < 0)
@@ -54,13 +131,55 @@ void WriteAll(int fd, const std::string& bytes, const std::string& path) {
     }
 }
 
+// The temporary a signal handler removes: a fixed buffer, no allocation there.
+char g_temporary[PATH_MAX + 1];
+std::atomic<bool> g_has_temporary{false};
+
+std::string FolderOf(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    if (slash == std::string::npos)
+        return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// The file that writing `path` replaces: symlinks followed to their final target,
+// which need not exist yet.
+std::string FinalTarget(const std::string& path, const std::string& shown) {
+    std::string p = path;
+    for (int hops = 0; hops < 40; ++hops) {
+        struct stat info {};
+        if (::lstat(p.c_str(), &info) != 0 || !S_ISLNK(info.st_mode))
+            return p;
+        std::string link(PATH_MAX, '\0');
+        const ssize_t n = ::readlink(p.c_str(), link.data(), link.size());
+        if (n < 0)
+            throw ImageFileError(shown + ": " + Reason(errno));
+        link.resize(static_cast<std::size_t>(n));
+        p = link[0] == '/' ? link : FolderOf(p) + "/" + link;
+    }
+    throw ImageFileError(shown + ": " + Reason(ELOOP));
+}
+
+const char* KindOf(mode_t mode) {
+    if (S_ISDIR(mode))
+        return "a folder";
+    if (S_ISFIFO(mode))
+        return "a FIFO";
+    if (S_ISCHR(mode) || S_ISBLK(mode))
+        return "a device";
+    if (S_ISSOCK(mode))
+        return "a socket";
+    return "not a regular file";
+}
+
 } // namespace
 
 std::optional<ImageFormat> ImageFormatOf(const std::string& path) {
     const std::string lower = Lowercase(path);
     auto endsWith = [&](const char* ext) {
         const std::size_t n = std::strlen(ext);
-        return lower.size() > n && lower.compare(lower.size() - n, n, ext) == 0;
+        return lower.size() > n && lower.compare(lower.size() - n, n, ext) == 0 &&
+               lower[lower.size() - n - 1] != '/';
     };
     if (endsWith(".png"))
         return ImageFormat::png;
@@ -69,51 +188,104 @@ std::optional<ImageFormat> ImageFormatOf(const std::string& path) {
     return std::nullopt;
 }
 
-std::string EncodeImage(ImageFormat format, const Canvas& canvas) {
-    const std::string rgb = RGBBytes(canvas);
-    if (format == ImageFormat::ppm)
-        return "P6\n" + std::to_string(canvas.Cw()) + " " + std::to_string(canvas.Ch()) +
-               "\n255\n" + rgb;
-    std::string png;
-    if (!stbi_write_png_to_func(AppendToString, &png, canvas.Cw(), canvas.Ch(), 3, rgb.data(),
-                                canvas.Cw() * 3))
-        throw ImageFileError("PNG encoding failed");
-    return png;
+ImageFileWriter::ImageFileWriter(const std::string& path) : path_(PrintableName(path)) {
+    const std::optional<ImageFormat> format = ImageFormatOf(path);
+    if (!format)
+        throw ImageFileError(path_ + ": the extension must be .png or .ppm");
+    format_ = *format;
+    target_ = FinalTarget(path, path_);
+    // A new file gets the permissions the umask allows; a replaced one keeps its own.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode_t mode = 0666 & ~mask;
+    struct stat info {};
+    if (::stat(target_.c_str(), &info) == 0) {
+        if (!S_ISREG(info.st_mode))
+            throw ImageFileError(path_ + ": is " + std::string(KindOf(info.st_mode)) +
+                                 ", not a regular file; it is left as it is");
+        mode = info.st_mode & 07777;
+    }
+    // Hidden and short, so that it fits wherever the output's own name fits.
+    temporary_ = FolderOf(target_) + "/.cgfs-XXXXXX";
+    if (temporary_.size() > PATH_MAX)
+        throw ImageFileError(path_ + ": " + Reason(ENAMETOOLONG));
+    fd_ = ::mkostemp(temporary_.data(), O_CLOEXEC);
+    if (fd_ < 0)
+        throw ImageFileError(path_ + ": " + Reason(errno));
+    std::memcpy(g_temporary, temporary_.c_str(), temporary_.size() + 1);
+    g_has_temporary = true;
+    if (::fchmod(fd_, mode) != 0) {
+        const int error = errno;
+        Discard();
+        throw ImageFileError(path_ + ": " + Reason(error));
+    }
+}
+
+ImageFileWriter::~ImageFileWriter() {
+    Discard();
+}
+
+void ImageFileWriter::Discard() noexcept {
+    if (fd_ >= 0)
+        ::close(fd_);
+    fd_ = -1;
+    if (!temporary_.empty()) {
+        g_has_temporary = false;
+        ::unlink(temporary_.c_str());
+        temporary_.clear();
+    }
+}
+
+void ImageFileWriter::Write(const Canvas& canvas) {
+    // Rows gather in a buffer of about a megabyte before each write.
+    std::string buffer;
+    buffer.reserve(1 << 20);
+    const auto flush = [&] {
+        WriteAll(fd_, reinterpret_cast<const unsigned char*>(buffer.data()), buffer.size(), path_);
+        buffer.clear();
+    };
+    Encode(format_, canvas, [&](const unsigned char* data, std::size_t size) {
+        if (buffer.size() + size > buffer.capacity())
+            flush();
+        if (size >= buffer.capacity())
+            WriteAll(fd_, data, size, path_);
+        else
+            buffer.append(reinterpret_cast<const char*>(data), size);
+    });
+    flush();
+    // A finished image must survive a crash.
+    if (::fsync(fd_) != 0)
+        throw ImageFileError(path_ + ": " + Reason(errno));
+}
+
+void ImageFileWriter::Commit() {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0)
+        throw ImageFileError(path_ + ": " + Reason(errno));
+    if (std::rename(temporary_.c_str(), target_.c_str()) != 0)
+        throw ImageFileError(path_ + ": " + Reason(errno));
+    g_has_temporary = false;
+    temporary_.clear();
 }
 
 void WriteImage(const std::string& path, const Canvas& canvas) {
-    const std::optional<ImageFormat> format = ImageFormatOf(path);
-    if (!format)
-        throw ImageFileError(path + ": the extension must be .png or .ppm");
-    const std::string bytes = EncodeImage(*format, canvas);
+    ImageFileWriter writer(path);
+    writer.Write(canvas);
+    writer.Commit();
+}
 
-    std::string temporary = path + ".tmp-XXXXXX";
-    const int fd = ::mkstemp(temporary.data());
-    if (fd < 0)
-        throw ImageFileError(path + ": " + Reason(errno));
-    bool closed = false;
-    try {
-        WriteAll(fd, bytes, path);
-        // mkstemp creates the file 0600; give it the permissions a new file gets.
-        const mode_t mask = ::umask(0);
-        ::umask(mask);
-        ::fchmod(fd, 0666 & ~mask);
-        if (::fsync(fd) != 0)
-            throw ImageFileError(path + ": " + Reason(errno));
-        closed = true;
-        if (::close(fd) != 0)
-            throw ImageFileError(path + ": " + Reason(errno));
-    } catch (...) {
-        if (!closed)
-            ::close(fd);
-        ::unlink(temporary.c_str());
-        throw;
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const int error = errno;
-        ::unlink(temporary.c_str());
-        throw ImageFileError(path + ": " + Reason(error));
-    }
+void RemoveTemporaryImageFile() noexcept {
+    if (g_has_temporary)
+        ::unlink(g_temporary);
+}
+
+std::string EncodeImage(ImageFormat format, const Canvas& canvas) {
+    std::string bytes;
+    Encode(format, canvas, [&](const unsigned char* data, std::size_t size) {
+        bytes.append(reinterpret_cast<const char*>(data), size);
+    });
+    return bytes;
 }
 
 Canvas ReadPNG(const std::string& path) {
@@ -121,7 +293,7 @@ Canvas ReadPNG(const std::string& path) {
     std::unique_ptr<unsigned char, void (*)(void*)> data(
         stbi_load(path.c_str(), &w, &h, &channels, 3), stbi_image_free);
     if (!data)
-        throw ImageFileError(path + ": " + stbi_failure_reason());
+        throw ImageFileError(PrintableName(path) + ": " + stbi_failure_reason());
     Canvas canvas(w, h);
     for (int Sy = 0; Sy < h; ++Sy)
         for (int Sx = 0; Sx < w; ++Sx) {

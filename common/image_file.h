@@ -20,9 +20,36 @@ struct ImageFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Writes to a temporary file in the same folder and renames it over `path`
-// only when complete, so a failure never leaves a half-written file.
+// An image file on its way to `path`. The constructor checks the destination
+// (a FIFO, device or folder is refused; a symlink is followed to its target) and
+// creates a hidden temporary in the target's folder, so that an unwritable folder
+// fails before any rendering. Write streams the rows and syncs them to disk; Commit
+// renames the temporary over the target, which keeps a replaced file's permissions.
+// Until Commit, the destination is untouched, and the destructor removes the temporary.
+class ImageFileWriter {
+  public:
+    explicit ImageFileWriter(const std::string& path);
+    ~ImageFileWriter();
+    ImageFileWriter(const ImageFileWriter&) = delete;
+    ImageFileWriter& operator=(const ImageFileWriter&) = delete;
+
+    void Write(const Canvas& canvas);
+    void Commit();
+
+  private:
+    void Discard() noexcept;
+
+    std::string path_, target_, temporary_;
+    ImageFormat format_;
+    int fd_ = -1;
+};
+
+// ImageFileWriter's three steps at once.
 void WriteImage(const std::string& path, const Canvas& canvas);
+
+// Removes the temporary of the ImageFileWriter in flight, if any; safe to call
+// from a signal handler (it only calls unlink).
+void RemoveTemporaryImageFile() noexcept;
 
 // Encoded bytes, without touching the file system.
 std::string EncodeImage(ImageFormat format, const Canvas& canvas);

@@ -56,6 +56,8 @@ int QuietSDLInit() {
 
 Window::Window(const std::string& title, int width, int height) : impl_(std::make_unique<Impl>()) {
     const std::string advice = "; use -o FILE.png to write the image instead";
+    // The program's own SIGINT and SIGTERM handlers quit at once, even mid-render.
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
     if (QuietSDLInit() != 0)
         throw WindowError(std::string("no display (") + SDL_GetError() + ")" + advice);
     impl_->sdl_initialized = true;

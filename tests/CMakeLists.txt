@@ -20,6 +20,13 @@ if(CGFS_SANITIZE)
   set_tests_properties(window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 
+# Signals, limits, existing files and memory, against the real binary.
+set(signals_args $<TARGET_FILE:chapter02_basic>)
+if(CGFS_SANITIZE)
+  list(APPEND signals_args --no-memory)
+endif()
+add_test(NAME signals_and_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh ${signals_args})
+set_tests_properties(signals_and_limits PROPERTIES TIMEOUT 300)
 
 # The code follows .clang-format.
 find_program(CLANG_FORMAT clang-format REQUIRED)

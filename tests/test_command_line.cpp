@@ -16,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace cgfs;
@@ -33,12 +34,13 @@ struct Run {
 Run RunWith(const std::vector<std::string>& args) {
     std::ostringstream out, err;
     Run run{0, "", "", false, std::nullopt};
-    run.status = RunChapter02(args, out, err,
-                              [&](const Scene&, const Options&, const Canvas& canvas, double) {
-                                  run.window_shown = true;
-                                  run.window_canvas = canvas;
-                                  return 0;
-                              });
+    run.status = RunChapter02(args, out, err, [&](const Scene& scene, const Options& options) {
+        run.window_shown = true;
+        Canvas canvas(options.Cw, options.Ch);
+        RenderVariant(options.variant, scene, canvas);
+        run.window_canvas = canvas;
+        return 0;
+    });
     run.out = out.str();
     run.err = err.str();
     return run;
@@ -54,6 +56,13 @@ std::vector<std::string> Listing(const fs::path& dir) {
 
 void WriteFile(const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string Slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
 
 const std::string kTry = " (see --help)\n";
@@ -129,6 +138,20 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
         {{"--probe", "1,y"}, "--probe '1,y': expected X,Y, canvas coordinates such as 0,-150"},
         {{"--probe=,2"}, "--probe ',2': expected X,Y, canvas coordinates such as 0,-150"},
         {{"a.scene", "b.scene", "-o", out}, "more than one scene file: 'a.scene' and 'b.scene'"},
+        {{"--output=", "--size", "8x8"}, "--output '': the file must end in .png or .ppm"},
+        {{"--size", "0000000x600", "-o", out}, "--size '0000000x600': each side must be 1..16384"},
+        {{"--size", "8x8", "--size=9x9", "-o", out},
+         "option --size given twice: --size '8x8' and --size '9x9'"},
+        {{"-o", out, "--output", out},
+         "option -o/--output given twice: -o '" + out + "' and --output '" + out + "'"},
+        {{"--precision", "float", "--precision", "float", "-o", out},
+         "option --precision given twice: --precision 'float' and --precision 'float'"},
+        {{"--probe", "0,0", "--probe", "1,1"},
+         "option --probe given twice: --probe '0,0' and --probe '1,1'"},
+        {{"-o", out, "--", "a.scene", "--size", "8x8"},
+         "more than one scene file: 'a.scene' and '--size'"},
+        {{"--size", "8x8\n", "-o", out},
+         "--size '8x8\\n': expected WxH, two whole numbers such as 600x600"},
     };
     for (const Case& c : cases) {
         CAPTURE(c.message);
@@ -235,6 +258,107 @@ TEST_CASE("command line: write failures exit 1 with the path and the system's re
         CHECK(run.status == 1);
         CHECK(run.err == "chapter02_basic: error: " + out + ": File too large\n");
         CHECK(Listing(dir).empty());
+    }
+}
+
+TEST_CASE("command line: leading zeros and '--'") {
+    const fs::path dir = FreshFolder("zeros");
+    const std::string out = (dir / "out.ppm").string();
+    const Run run = RunWith({"--size", "000600x0000000000060", "-o", out});
+    CHECK(run.status == 0);
+    CHECK(Slurp(out).rfind("P6\n600 60\n255\n", 0) == 0);
+    // After "--" a name that starts with '-' is a scene file.
+    WriteFile(dir / "-s.scene", kScene);
+    const Run dashed = RunWith({"--size", "4x4", "-o", out, "--", (dir / "-s.scene").string()});
+    CHECK(dashed.status == 0);
+    CHECK(dashed.err.empty());
+}
+
+TEST_CASE("command line: a range error names the number's line and column") {
+    const fs::path dir = FreshFolder("range");
+    const std::string scene = (dir / "far.scene").string();
+    WriteFile(scene, "viewport_size = 1 x 1\nprojection_plane_d = 1\nsphere {\n"
+                     "    center = (0, 0, 3)\n    radius = 1e30\n    color = (1, 2, 3)\n}\n");
+    const Run run = RunWith({scene, "--precision", "float", "-o", (dir / "out.png").string()});
+    CHECK(run.status == 2);
+    CHECK(run.err.rfind(scene + ":5:14: error: sphere 0 radius 1e+30 is outside the range of "
+                                "--precision float",
+                        0) == 0);
+    CHECK(Listing(dir) == std::vector<std::string>{"far.scene"});
+}
+
+TEST_CASE("command line: files that already exist") {
+    const fs::path dir = FreshFolder("existing");
+    const std::string out = (dir / "out.ppm").string();
+    SUBCASE("a replaced file keeps its permission bits") {
+        WriteFile(out, "old");
+        ::chmod(out.c_str(), 0600);
+        CHECK(RunWith({"--size", "2x2", "-o", out}).status == 0);
+        struct stat info {};
+        REQUIRE(::stat(out.c_str(), &info) == 0);
+        CHECK((info.st_mode & 07777) == 0600);
+        CHECK(Slurp(out).rfind("P6\n2 2\n", 0) == 0);
+    }
+    SUBCASE("a symlink is followed: its target is replaced, the link stays a link") {
+        fs::create_directory(dir / "real");
+        WriteFile(dir / "real" / "image.ppm", "old");
+        fs::create_symlink("real/image.ppm", dir / "link.ppm");
+        CHECK(RunWith({"--size", "2x2", "-o", (dir / "link.ppm").string()}).status == 0);
+        CHECK(fs::is_symlink(dir / "link.ppm"));
+        CHECK(Slurp(dir / "real" / "image.ppm").rfind("P6\n2 2\n", 0) == 0);
+        CHECK(Listing(dir / "real") == std::vector<std::string>{"image.ppm"});
+        // A dangling link gets its target created.
+        fs::create_symlink("real/new.ppm", dir / "dangling.ppm");
+        CHECK(RunWith({"--size", "2x2", "-o", (dir / "dangling.ppm").string()}).status == 0);
+        CHECK(fs::is_symlink(dir / "dangling.ppm"));
+        CHECK(fs::is_regular_file(dir / "real" / "new.ppm"));
+    }
+    SUBCASE("a FIFO, a device or a folder is refused, never opened or replaced") {
+        REQUIRE(::mkfifo((dir / "fifo.ppm").c_str(), 0644) == 0);
+        fs::create_directory(dir / "folder.ppm");
+        struct Case {
+            std::string path, kind;
+        };
+        for (const Case& c :
+             {Case{(dir / "fifo.ppm").string(), "a FIFO"},
+              Case{(dir / "folder.ppm").string(), "a folder"}, Case{"/dev/null.ppm", ""}}) {
+            if (c.kind.empty())
+                continue;
+            CAPTURE(c.path);
+            const Run run = RunWith({"--size", "2x2", "-o", c.path});
+            CHECK(run.status == 1);
+            CHECK(run.err == "chapter02_basic: error: " + c.path + ": is " + c.kind +
+                                 ", not a regular file; it is left as it is\n");
+        }
+        CHECK(fs::is_fifo(dir / "fifo.ppm"));
+        CHECK(fs::is_directory(dir / "folder.ppm"));
+        // A device, through a link with the right extension.
+        fs::create_symlink("/dev/null", dir / "null.ppm");
+        const Run device = RunWith({"--size", "2x2", "-o", (dir / "null.ppm").string()});
+        CHECK(device.status == 1);
+        CHECK(device.err == "chapter02_basic: error: " + (dir / "null.ppm").string() +
+                                ": is a device, not a regular file; it is left as it is\n");
+        CHECK(Listing(dir) == std::vector<std::string>{"fifo.ppm", "folder.ppm", "null.ppm"});
+    }
+    SUBCASE("the scene file being read is refused as output, before rendering") {
+        const std::string scene = (dir / "s.ppm").string();
+        WriteFile(scene, kScene);
+        fs::create_symlink("s.ppm", dir / "alias.ppm");
+        for (const std::string& o :
+             {scene, (dir / "." / "s.ppm").string(), (dir / "alias.ppm").string()}) {
+            CAPTURE(o);
+            const Run run = RunWith({scene, "-o", o});
+            CHECK(run.status == 2);
+            CHECK(run.err == "chapter02_basic: error: -o '" + o +
+                                 "' is the scene file being read; writing it would destroy the "
+                                 "scene\n");
+            CHECK(Slurp(scene) == kScene);
+        }
+    }
+    SUBCASE("the temporary fits wherever the output's name fits") {
+        const std::string name = std::string(251, 'a') + ".ppm"; // 255 bytes, the limit
+        CHECK(RunWith({"--size", "2x2", "-o", (dir / name).string()}).status == 0);
+        CHECK(Listing(dir) == std::vector<std::string>{name});
     }
 }
 

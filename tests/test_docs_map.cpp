@@ -449,9 +449,8 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
         for (; k < doc->size() && (*doc)[k].rfind("```", 0) != 0; ++k)
             quoted_text += (*doc)[k] + "\n";
         std::ostringstream out, err;
-        const int status = cgfs::RunChapter02(args, out, err,
-                                              [](const cgfs::Scene&, const cgfs::Options&,
-                                                 const cgfs::Canvas&, double) { return 99; });
+        const int status = cgfs::RunChapter02(
+            args, out, err, [](const cgfs::Scene&, const cgfs::Options&) { return 99; });
         CHECK_MESSAGE(status == 0, command << ": " << err.str());
         CHECK_MESSAGE(out.str() == quoted_text, "docs/chapter02.md:" << n + 1
                                                                      << ": chapter02_basic "

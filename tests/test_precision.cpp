@@ -378,7 +378,7 @@ TEST_CASE("--precision float: a scene outside its range exits 2, names the value
     };
     std::string err;
     CHECK(run({scene, "--precision", "float", "-o", out}, err) == 2);
-    CHECK(err == scene + ": error: sphere 0 radius 1e-25 is outside the range of --precision "
+    CHECK(err == scene + ":3:38: error: sphere 0 radius 1e-25 is outside the range of --precision "
                          "float, magnitudes [1e-07, 1e+09]; --precision double holds this scene\n");
     CHECK(run({scene, "--precision", "float", "--probe", "0,0"}, err) == 2);
     CHECK_FALSE(fs::exists(out));

@@ -59,7 +59,7 @@ std::string ProbeText(const Scene& scene, int Cw, int Ch, int x, int y, const Va
 }
 
 // A window that must not open: --probe prints and exits.
-int NoWindow(const Scene&, const Options&, const Canvas&, double) {
+int NoWindow(const Scene&, const Options&) {
     FAIL("--probe opened the window");
     return 99;
 }

@@ -142,10 +142,10 @@ TEST_CASE("scene file: every bad input names its line, column and text") {
          "sphere), found ';'"},
         {"trailing control character", std::string(kHeader) + "\x01\n",
          "3:1: error: expected a key (viewport_size, projection_plane_d, background_color or "
-         "sphere), found '\\x01'"},
+         "sphere), found U+0001 (control character)"},
         {"trailing non-ASCII text", std::string(kHeader) + "\xC3\xA9\n",
          "3:1: error: expected a key (viewport_size, projection_plane_d, background_color or "
-         "sphere), found '\xC3\xA9'"},
+         "sphere), found U+00E9"},
         // not numbers, not finite
         {"a word for a number", SphereWith("    radius = one\n"),
          "4:14: error: expected a number for 'radius', found 'one'"},
@@ -470,4 +470,106 @@ TEST_CASE("scene file: docs/scenes.md shows each scene's text and its render") {
         ++count;
     }
     CHECK(count == 6);
+}
+
+TEST_CASE("scene file: LF, CRLF and a lone CR each end a line") {
+    const std::string lines[] = {"viewport_size = 1 x 1", "# a comment on line 2",
+                                 "projection_plane_d = 1",
+                                 "sphere { center = (0, 0, 3) radius = 1 color = (1, 2, 3) }"};
+    for (const char* end : {"\n", "\r\n", "\r"}) {
+        CAPTURE(std::string(end) == "\r" ? "CR" : std::string(end) == "\n" ? "LF" : "CRLF");
+        std::string text;
+        for (const std::string& line : lines)
+            text += line + end;
+        // The comment ends at the line's end, so the sphere after it is read.
+        const Scene scene = ParseScene(text, "t.scene");
+        REQUIRE(scene.spheres.size() == 1);
+        CHECK(scene.d == 1);
+        // Positions count the same lines: an error on line 5 is on line 5.
+        CHECK(MessageOf(text + "radius = 2" + end) ==
+              "t.scene:5:1: error: 'radius' is a sphere field; it belongs inside sphere { ... }");
+    }
+    // A file that mixes them reads the same way.
+    const std::string mixed = "viewport_size = 1 x 1\r# one\nprojection_plane_d = 1\r\n# two\r"
+                              "sphere { center = (0, 0, 3) radius = 1 color = (1, 2, 3) }\n!";
+    CHECK(MessageOf(mixed) == "t.scene:6:1: error: expected a key (viewport_size, "
+                              "projection_plane_d, background_color or sphere), found '!'");
+    // The text checks (NUL, UTF-8) count lines alike.
+    CHECK(MessageOf(std::string("# a\r# b\r\n# c\0", 13)) ==
+          "t.scene:3:4: error: the file holds a NUL byte; a scene is text");
+}
+
+TEST_CASE("scene file: invisible and look-alike characters are named by code point") {
+    const std::string expected_key = "error: expected a key (viewport_size, projection_plane_d, "
+                                     "background_color or sphere), found ";
+    struct Case {
+        std::string bytes, shown;
+    };
+    const Case cases[] = {
+        {"\xC2\xA0", "U+00A0 (no-break space)"},
+        {"\xEF\xBB\xBF", "U+FEFF (BOM, zero width no-break space)"},
+        {"\xC2\x85", "U+0085 (NEL, next line)"},
+        {"\xE2\x80\xA8", "U+2028 (line separator)"},
+        {"\xC2\x9B", "U+009B (C1 control, CSI)"},
+        {"\xE2\x80\xAE", "U+202E (right-to-left override)"},
+        {"\x1B", "U+001B (control character)"},
+        {"\xE4\xB8\x80 ", "U+4E00"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.shown);
+        const std::string message = MessageOf(std::string(kHeader) + c.bytes + "sphere\n");
+        CHECK(message == "t.scene:3:1: " + expected_key + c.shown);
+        // Nothing but printable ASCII reaches the terminal.
+        CHECK(std::all_of(message.begin(), message.end(),
+                          [](char ch) { return ch >= 0x20 && ch < 0x7F; }));
+    }
+    // A Cyrillic 'е' inside a key is named, not taken for the end of the word.
+    CHECK(MessageOf(std::string(kHeader) + "sph\xD0\xB5re {\n") ==
+          "t.scene:3:1: error: 'sph\\u0435re' contains U+0435 (Cyrillic small letter ie)");
+    CHECK(MessageOf(SphereWith("    r\xCE\xB1"
+                               "dius = 1\n")) ==
+          "t.scene:4:5: error: 'r\\u03b1dius' contains U+03B1 (Greek small letter alpha)");
+    // A no-break space pasted between '=' and a number.
+    CHECK(MessageOf("viewport_size =\xC2\xA0"
+                    "1 x 1\n") ==
+          "t.scene:1:16: error: expected a number for 'viewport_size', found U+00A0 (no-break "
+          "space)");
+}
+
+TEST_CASE("scene file: a file name with a control character is written escaped") {
+    auto message = [](const std::string& name) {
+        try {
+            ParseScene("", name);
+        } catch (const SceneError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    const std::string rest = ": error: the file is empty; a scene needs at least viewport_size "
+                             "and projection_plane_d";
+    CHECK(message("a\nb.scene") == "a\\nb.scene" + rest);
+    CHECK(message("a\x1b[31m.scene") == "a\\x1b[31m.scene" + rest);
+    CHECK(message("\xff.scene") == "\\xff.scene" + rest);
+    CHECK(message("caf\xC3\xA9 scene") == "caf\xC3\xA9 scene" + rest); // valid text as it is
+}
+
+TEST_CASE("scene file: each number's place and text are kept beside the scene") {
+    ScenePlaces places;
+    const Scene scene = ParseScene("viewport_size = 2 x 1.5\nprojection_plane_d = 1e-3\n"
+                                   "sphere {\n  center = (0.1, -2, 3)\n  radius = 0.30\n"
+                                   "  color = (1, 2, 3)\n}\n",
+                                   "t.scene", &places);
+    CHECK(scene.d == 1e-3);
+    CHECK(places.Vw.line == 1);
+    CHECK(places.Vw.col == 17);
+    CHECK(places.Vh.col == 21);
+    CHECK(places.Vh.text == "1.5");
+    CHECK(places.d.line == 2);
+    CHECK(places.d.text == "1e-3");
+    REQUIRE(places.spheres.size() == 1);
+    CHECK(places.spheres[0][0].text == "0.1");
+    CHECK(places.spheres[0][1].col == 18);
+    CHECK(places.spheres[0][3].line == 5);
+    CHECK(places.spheres[0][3].col == 12);
+    CHECK(places.spheres[0][3].text == "0.30");
 }

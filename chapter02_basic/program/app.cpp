@@ -1,12 +1,16 @@
 #include "app.h"
 
 #include "image_file.h"
+#include "printable.h"
 #include "scene_file.h"
 #include "variants/probe.h"
 #include "variants/variant.h"
 
 #include <chrono>
+#include <new>
+#include <optional>
 #include <ostream>
+#include <sys/stat.h>
 
 namespace cgfs {
 
@@ -21,7 +25,58 @@ int FinishOutput(std::ostream& out, std::ostream& err) {
     return 1;
 }
 
+// Where the scene number that CheckRange names was written: the first one, in
+// CheckRange's order (Vw, Vh, d, then each sphere's center and radius), that the
+// precision's range does not hold.
+std::optional<ScenePlace> PlaceOutOfRange(const Variant& variant, const Scene& scene,
+                                          const ScenePlaces& places) {
+    const MagnitudeRange range = StatedRange(variant.precision);
+    const std::pair<double, const ScenePlace*> first[] = {
+        {scene.Vw, &places.Vw}, {scene.Vh, &places.Vh}, {scene.d, &places.d}};
+    for (const auto& [v, place] : first)
+        if (!range.Holds(v))
+            return *place;
+    for (std::size_t i = 0; i < scene.spheres.size() && i < places.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
+        const double values[] = {s.center.x, s.center.y, s.center.z, s.radius};
+        for (std::size_t k = 0; k < 4; ++k)
+            if (!range.Holds(values[k]))
+                return places.spheres[i][k];
+    }
+    return std::nullopt;
+}
+
+// The same file, through another name or a link: writing it would destroy the scene.
+bool SameFile(const std::string& a, const std::string& b) {
+    struct stat sa {
+    }, sb{};
+    return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+
+// Renders into a canvas allocated whole before the render and writes it to `output`,
+// whose temporary exists before the render so that an unwritable folder fails at once.
+int RenderToFile(const Options& options, const Scene& scene, std::ostream& err) {
+    try {
+        ImageFileWriter writer(*options.output);
+        Canvas canvas(options.Cw, options.Ch);
+        TimedRender(options.variant, scene, canvas);
+        writer.Write(canvas);
+        writer.Commit();
+        return 0;
+    } catch (const ImageFileError& e) {
+        err << "chapter02_basic: error: " << e.what() << "\n";
+    } catch (const std::bad_alloc&) {
+        err << "chapter02_basic: error: " << OutOfMemoryMessage(options.Cw, options.Ch) << "\n";
+    }
+    return 1;
+}
+
 } // namespace
+
+std::string OutOfMemoryMessage(int Cw, int Ch) {
+    return "out of memory for a " + std::to_string(Cw) + "x" + std::to_string(Ch) + " canvas";
+}
 
 double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas) {
     const auto start = std::chrono::steady_clock::now();
@@ -45,15 +100,20 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
     }
 
     Scene scene;
+    ScenePlaces places;
     try {
-        scene = options.scene_path ? LoadSceneFile(*options.scene_path) : Figure2_10Scene();
+        scene =
+            options.scene_path ? LoadSceneFile(*options.scene_path, &places) : Figure2_10Scene();
     } catch (const SceneError& e) {
         err << e.what() << "\n";
         return 2;
     }
     if (const auto range_error = CheckRange(options.variant, scene)) {
-        err << (options.scene_path ? *options.scene_path : "chapter02_basic")
-            << ": error: " << *range_error << "\n";
+        err << (options.scene_path ? PrintableName(*options.scene_path) : "chapter02_basic");
+        if (const auto place = PlaceOutOfRange(options.variant, scene, places);
+            place && options.scene_path)
+            err << ":" << place->line << ":" << place->col;
+        err << ": error: " << *range_error << "\n";
         return 2;
     }
 
@@ -68,18 +128,14 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
         return FinishOutput(out, err);
     }
 
-    Canvas canvas(options.Cw, options.Ch);
-    const double render_ms = TimedRender(options.variant, scene, canvas);
-
     if (!options.output)
-        return show_window(scene, options, canvas, render_ms);
-    try {
-        WriteImage(*options.output, canvas);
-    } catch (const ImageFileError& e) {
-        err << "chapter02_basic: error: " << e.what() << "\n";
-        return 1;
+        return show_window(scene, options);
+    if (options.scene_path && SameFile(*options.scene_path, *options.output)) {
+        err << "chapter02_basic: error: -o '" << PrintableName(*options.output)
+            << "' is the scene file being read; writing it would destroy the scene\n";
+        return 2;
     }
-    return 0;
+    return RenderToFile(options, scene, err);
 }
 
 } // namespace cgfs

@@ -13,13 +13,15 @@
 
 namespace cgfs {
 
-// Shows the rendered canvas (which took render_ms to render) until the reader
-// quits; returns the exit status.
-using ShowWindowFn =
-    std::function<int(const Scene&, const Options&, const Canvas&, double render_ms)>;
+// Opens the window (failing at once when there is no display), renders the scene
+// into it and shows it until the reader quits; returns the exit status.
+using ShowWindowFn = std::function<int(const Scene&, const Options&)>;
 
 // RenderVariant, returning how long it took in milliseconds (for the title).
 double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas);
+
+// The message for a canvas that does not fit in memory.
+std::string OutOfMemoryMessage(int Cw, int Ch);
 
 // Exit status: 0 success, 1 a failure to write or display, 2 bad input.
 int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,

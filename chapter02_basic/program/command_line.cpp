@@ -1,6 +1,10 @@
 #include "command_line.h"
 
 #include "image_file.h"
+#include "printable.h"
+
+#include <algorithm>
+#include <map>
 
 namespace cgfs {
 
@@ -9,11 +13,15 @@ namespace {
 // One side of --size: digits only, 1..kMaxCanvasSide.
 int ParseSide(const std::string& text, const std::string& whole) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-        throw UsageError("--size '" + whole + "': expected WxH, two whole numbers such as 600x600");
-    // More than five digits is out of range however many there are; stoi would overflow.
-    const int side = text.size() > 5 ? kMaxCanvasSide + 1 : std::stoi(text);
+        throw UsageError("--size '" + PrintableName(whole) +
+                         "': expected WxH, two whole numbers such as 600x600");
+    // Leading zeros are allowed, however many; past them, more than five digits is
+    // out of range however many there are (stoi would overflow).
+    const std::string significant =
+        text.substr(std::min(text.find_first_not_of('0'), text.size() - 1));
+    const int side = significant.size() > 5 ? kMaxCanvasSide + 1 : std::stoi(significant);
     if (side < 1 || side > kMaxCanvasSide)
-        throw UsageError("--size '" + whole + "': each side must be 1.." +
+        throw UsageError("--size '" + PrintableName(whole) + "': each side must be 1.." +
                          std::to_string(kMaxCanvasSide));
     return side;
 }
@@ -21,21 +29,23 @@ int ParseSide(const std::string& text, const std::string& whole) {
 void ParseSize(const std::string& text, Options& options) {
     const std::size_t x = text.find('x');
     if (x == std::string::npos)
-        throw UsageError("--size '" + text + "': expected WxH, two whole numbers such as 600x600");
+        throw UsageError("--size '" + PrintableName(text) +
+                         "': expected WxH, two whole numbers such as 600x600");
     options.Cw = ParseSide(text.substr(0, x), text);
     options.Ch = ParseSide(text.substr(x + 1), text);
 }
 
-void ParseOutput(const std::string& path, Options& options) {
+void ParseOutput(const std::string& name, const std::string& path, Options& options) {
     if (!ImageFormatOf(path))
-        throw UsageError("-o '" + path + "': the file must end in .png or .ppm");
+        throw UsageError(name + " '" + PrintableName(path) +
+                         "': the file must end in .png or .ppm");
     options.output = path;
 }
 
 // X,Y: two whole numbers, each with an optional sign.
 std::pair<int, int> ParseProbe(const std::string& text) {
     const std::string what =
-        "--probe '" + text + "': expected X,Y, canvas coordinates such as 0,-150";
+        "--probe '" + PrintableName(text) + "': expected X,Y, canvas coordinates such as 0,-150";
     const std::size_t comma = text.find(',');
     if (comma == std::string::npos)
         throw UsageError(what);
@@ -53,48 +63,68 @@ std::pair<int, int> ParseProbe(const std::string& text) {
 
 Options ParseCommandLine(const std::vector<std::string>& args) {
     Options options;
-    bool quadratic_given = false;
+    bool quadratic_given = false, options_end = false;
+    // Each option at most once: its first spelling and value, for the message.
+    std::map<std::string, std::string> given;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         // "--name=value" or "--name value": the value is the next argument
-        // even when it starts with '-'.
-        auto value = [&](const std::string& name) -> std::optional<std::string> {
+        // even when it starts with '-'. `option` names -o and --output alike.
+        auto value = [&](const std::string& name,
+                         const std::string& option) -> std::optional<std::string> {
+            std::optional<std::string> v;
             if (arg == name) {
                 if (i + 1 >= args.size())
                     throw UsageError("option '" + name + "' needs a value");
-                return args[++i];
+                v = args[++i];
+            } else if (arg.rfind(name + "=", 0) == 0) {
+                v = arg.substr(name.size() + 1);
+            } else {
+                return std::nullopt;
             }
-            if (arg.rfind(name + "=", 0) == 0)
-                return arg.substr(name.size() + 1);
-            return std::nullopt;
+            const std::string shown = name + " '" + PrintableName(*v) + "'";
+            if (const auto [first, fresh] = given.emplace(option, shown); !fresh)
+                throw UsageError("option " + option + " given twice: " + first->second + " and " +
+                                 shown);
+            return v;
         };
-        if (arg == "-h" || arg == "--help") {
+        auto value1 = [&](const std::string& name) { return value(name, name); };
+        if (options_end) {
+            if (options.scene_path)
+                throw UsageError("more than one scene file: '" +
+                                 PrintableName(*options.scene_path) + "' and '" +
+                                 PrintableName(arg) + "'");
+            options.scene_path = arg;
+        } else if (arg == "--") {
+            options_end = true;
+        } else if (arg == "-h" || arg == "--help") {
             options.help = true;
-        } else if (auto v = value("-o")) {
-            ParseOutput(*v, options);
-        } else if (auto v = value("--output")) {
-            ParseOutput(*v, options);
-        } else if (auto v = value("--size")) {
+        } else if (auto v = value("-o", "-o/--output")) {
+            ParseOutput("-o", *v, options);
+        } else if (auto v = value("--output", "-o/--output")) {
+            ParseOutput("--output", *v, options);
+        } else if (auto v = value1("--size")) {
             ParseSize(*v, options);
-        } else if (auto v = value("--precision")) {
+        } else if (auto v = value1("--precision")) {
             const auto precision = ParsePrecision(*v);
             if (!precision)
-                throw UsageError("--precision '" + *v +
+                throw UsageError("--precision '" + PrintableName(*v) +
                                  "': expected float, double, long-double or exact");
             options.variant.precision = *precision;
-        } else if (auto v = value("--quadratic")) {
+        } else if (auto v = value1("--quadratic")) {
             const auto quadratic = ParseQuadratic(*v);
             if (!quadratic)
-                throw UsageError("--quadratic '" + *v + "': expected book or stable");
+                throw UsageError("--quadratic '" + PrintableName(*v) +
+                                 "': expected book or stable");
             options.variant.quadratic = *quadratic;
             quadratic_given = true;
-        } else if (auto v = value("--probe")) {
+        } else if (auto v = value1("--probe")) {
             options.probe = ParseProbe(*v);
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-            throw UsageError("unknown option '" + arg + "'");
+            throw UsageError("unknown option '" + PrintableName(arg) + "'");
         } else if (options.scene_path) {
-            throw UsageError("more than one scene file: '" + *options.scene_path + "' and '" + arg +
-                             "'");
+            throw UsageError("more than one scene file: '" + PrintableName(*options.scene_path) +
+                             "' and '" + PrintableName(arg) + "'");
         } else {
             options.scene_path = arg;
         }

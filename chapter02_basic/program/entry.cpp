@@ -10,9 +10,12 @@
 #include "variants/variant.h"
 #include "window.h"
 
+#include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <optional>
+#include <unistd.h>
 
 using namespace cgfs;
 
@@ -27,14 +30,32 @@ std::string NextScreenshotName() {
     }
 }
 
-int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendered,
-               double render_ms) {
+// SIGINT, SIGTERM, SIGHUP: no half-written temporary is left, whatever is running.
+extern "C" void QuitOnSignal(int signal) {
+    RemoveTemporaryImageFile();
+    ::_exit(128 + signal);
+}
+
+void InstallSignalHandlers() {
+    struct sigaction action {};
+    action.sa_handler = QuitOnSignal;
+    sigemptyset(&action.sa_mask);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP})
+        ::sigaction(signal, &action, nullptr);
+    // A file-size limit then fails the write with EFBIG, reported like any write error.
+    ::signal(SIGXFSZ, SIG_IGN);
+}
+
+int ShowWindow(const Scene& scene, const Options& options) {
     try {
-        Canvas canvas = rendered;
         Variant variant = options.variant;
         std::optional<std::pair<int, int>> mouse; // canvas coordinates under the mouse
         std::string under_mouse;
-        Window window(WindowTitle(variant, render_ms, under_mouse), canvas.Cw(), canvas.Ch());
+        // The display is checked before the render, which may be long.
+        Window window(WindowTitle(variant, 0, under_mouse), options.Cw, options.Ch);
+        Canvas canvas(options.Cw, options.Ch);
+        double render_ms = TimedRender(variant, scene, canvas);
+        window.SetTitle(WindowTitle(variant, render_ms, under_mouse));
         window.Show(canvas);
         for (;;) {
             const WindowEvent event = window.WaitEvent();
@@ -78,13 +99,17 @@ int ShowWindow(const Scene& scene, const Options& options, const Canvas& rendere
         }
     } catch (const std::runtime_error& e) {
         std::cerr << "chapter02_basic: error: " << e.what() << "\n";
-        return 1;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "chapter02_basic: error: " << OutOfMemoryMessage(options.Cw, options.Ch)
+                  << "\n";
     }
+    return 1;
 }
 
 } // namespace
 
 int cgfs::Chapter02Main(int argc, char** argv) {
+    InstallSignalHandlers();
     return RunChapter02(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr,
                         ShowWindow);
 }

@@ -4,12 +4,15 @@
 
 #include "scene_file.h"
 
+#include "printable.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <optional>
@@ -43,14 +46,42 @@ bool IsRunChar(char c) {
     return IsWordChar(c) || c == '.' || c == '+' || c == '-';
 }
 
-// Quotes text for a message, cut short so a huge token cannot flood stderr.
+// Quotes text for a message, cut short so a huge token cannot flood stderr;
+// anything but printable ASCII is written as an escape (\u0435, \x01).
 std::string Quote(std::string_view text) {
     constexpr std::size_t kMax = 40;
+    static const char kHex[] = "0123456789abcdef";
     std::string out = "'";
-    out += text.substr(0, kMax);
+    for (std::size_t i = 0; i < text.size() && i < kMax;) {
+        const auto b = static_cast<unsigned char>(text[i]);
+        const std::size_t n = Utf8Length(text, i);
+        if (b >= 0x20 && b < 0x7F) {
+            out += text[i];
+        } else if (n > 1) {
+            char escape[16];
+            const auto c = static_cast<unsigned>(Utf8CodePoint(text, i, n));
+            std::snprintf(escape, sizeof escape, c > 0xFFFF ? "\\U%08x" : "\\u%04x", c);
+            out += escape;
+        } else {
+            out += std::string("\\x") + kHex[b >> 4] + kHex[b & 15];
+        }
+        i += n == 0 ? 1 : n;
+    }
     if (text.size() > kMax)
         out += "...";
     return out + "'";
+}
+
+// A non-ASCII character that may be a letter, so part of a misspelt word; spaces,
+// invisible marks and controls are not.
+bool IsForeignLetter(char32_t c) {
+    return c >= 0xC0 && !(c >= 0x2000 && c <= 0x206F) && c != 0xFEFF && c != 0x3000;
+}
+
+// A character that has no business where only ASCII is valid: "U+00A0 (no-break space)".
+std::string Describe(char32_t c) {
+    const std::string_view name = CharacterName(c);
+    return CodePointName(c) + (name.empty() ? "" : " (" + std::string(name) + ")");
 }
 
 // Levenshtein distance, to name the nearest valid key for a misspelt one.
@@ -100,50 +131,27 @@ int IndexOf(std::string_view word, const std::array<std::string_view, N>& names)
     return -1;
 }
 
-// The length of the UTF-8 sequence at s[i], or 0 when it is not valid UTF-8
-// (overlong forms, surrogates and code points above U+10FFFF included).
-std::size_t Utf8Length(std::string_view s, std::size_t i) {
-    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-    const unsigned char b0 = byte(i);
-    if (b0 < 0x80)
-        return 1;
-    std::size_t n;
-    unsigned char lo = 0x80, hi = 0xBF; // the allowed range of the second byte
-    if (b0 >= 0xC2 && b0 <= 0xDF)
-        n = 2;
-    else if (b0 >= 0xE0 && b0 <= 0xEF) {
-        n = 3;
-        lo = b0 == 0xE0 ? 0xA0 : 0x80;
-        hi = b0 == 0xED ? 0x9F : 0xBF;
-    } else if (b0 >= 0xF0 && b0 <= 0xF4) {
-        n = 4;
-        lo = b0 == 0xF0 ? 0x90 : 0x80;
-        hi = b0 == 0xF4 ? 0x8F : 0xBF;
-    } else
-        return 0;
-    if (i + n > s.size() || byte(i + 1) < lo || byte(i + 1) > hi)
-        return 0;
-    for (std::size_t k = 2; k < n; ++k)
-        if (byte(i + k) < 0x80 || byte(i + k) > 0xBF)
-            return 0;
-    return n;
-}
-
 struct Number {
     double value;
     Position position;
     std::string_view text;
 };
 
+ScenePlace Place(const Number& n) {
+    return {n.position.line, n.position.col, std::string(n.text)};
+}
+
 class Parser {
   public:
-    Parser(std::string_view text, const std::string& filename) : t_(text), filename_(filename) {}
+    Parser(std::string_view text, const std::string& filename, ScenePlaces* places)
+        : t_(text), filename_(filename), places_(places) {}
 
     Scene Parse();
 
   private:
     std::string_view t_;
     const std::string& filename_;
+    ScenePlaces* places_;
     std::size_t i_ = 0, line_start_ = 0;
     int line_ = 1;
 
@@ -155,17 +163,19 @@ class Parser {
         throw SceneError(filename_ + ":" + At(p) + ": error: " + what);
     }
 
-    // Whitespace (LF, CRLF, spaces, tabs) and # comments up to the end of the line.
+    // Whitespace and # comments up to the end of the line, where LF, CRLF and a
+    // lone CR (old Mac text) each end one line.
     void SkipSpace() {
         while (!AtEnd()) {
             const char c = t_[i_];
-            if (c == '\n') {
+            if (c == '\n' || c == '\r') {
+                i_ += (c == '\r' && i_ + 1 < t_.size() && t_[i_ + 1] == '\n') ? 2 : 1;
                 ++line_;
-                line_start_ = ++i_;
-            } else if (c == ' ' || c == '\t' || c == '\r') {
+                line_start_ = i_;
+            } else if (c == ' ' || c == '\t') {
                 ++i_;
             } else if (c == '#') {
-                while (!AtEnd() && t_[i_] != '\n')
+                while (!AtEnd() && t_[i_] != '\n' && t_[i_] != '\r')
                     ++i_;
             } else {
                 return;
@@ -188,14 +198,33 @@ class Parser {
         if (IsRunChar(c))
             return Quote(RunAt(i_));
         const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7F) {
-            static const char kHex[] = "0123456789abcdef";
-            return std::string("'\\x") + kHex[u >> 4] + kHex[u & 15] + "'";
-        }
-        return Quote(t_.substr(i_, Utf8Length(t_, i_)));
+        if (u < 0x20 || u >= 0x7F)
+            return Describe(Utf8CodePoint(t_, i_, Utf8Length(t_, i_)));
+        return Quote(t_.substr(i_, 1));
     }
 
+    // A key or field name. A look-alike letter inside it (Cyrillic 'е' in 'sphеre')
+    // is named rather than cutting the word short.
     std::string_view Word() {
+        const Position p = Here();
+        std::size_t j = i_, foreign = std::string_view::npos;
+        bool letter = false;
+        while (j < t_.size()) {
+            const auto b = static_cast<unsigned char>(t_[j]);
+            const std::size_t n = b >= 0x80 ? Utf8Length(t_, j) : 1;
+            if (n > 1 && IsForeignLetter(Utf8CodePoint(t_, j, n))) {
+                foreign = foreign == std::string_view::npos ? j : foreign;
+                j += n;
+            } else if (IsWordChar(t_[j]) && (j > i_ || IsLetter(t_[j]))) {
+                letter = letter || IsLetter(t_[j]);
+                ++j;
+            } else {
+                break;
+            }
+        }
+        if (foreign != std::string_view::npos && letter)
+            Fail(p, Quote(t_.substr(i_, j - i_)) + " contains " +
+                        Describe(Utf8CodePoint(t_, foreign, Utf8Length(t_, foreign))));
         const std::size_t start = i_;
         if (!AtEnd() && IsLetter(t_[i_]))
             while (!AtEnd() && IsWordChar(t_[i_]))
@@ -343,6 +372,7 @@ Sphere Parser::ReadSphere() {
     const Position open = Here();
     Expect('{', "'{' after 'sphere'");
     Sphere sphere{};
+    std::array<ScenePlace, 4> place{};
     std::array<std::optional<Position>, kFields.size()> seen;
     for (;;) {
         SkipSpace();
@@ -359,6 +389,8 @@ Sphere Parser::ReadSphere() {
             if (!missing.empty())
                 Fail(p,
                      "this sphere has no " + missing + "; a sphere needs center, radius and color");
+            if (places_ != nullptr)
+                places_->spheres.push_back(place);
             return sphere;
         }
         const std::string_view field = Word();
@@ -377,9 +409,15 @@ Sphere Parser::ReadSphere() {
         seen[f] = p;
         Expect('=', "'=' after " + Quote(field));
         if (field == "center") {
-            ReadTriple(field, [&](int k) { sphere.center[k] = ReadNumber(field).value; });
+            ReadTriple(field, [&](int k) {
+                const Number n = ReadNumber(field);
+                sphere.center[k] = n.value;
+                place[static_cast<std::size_t>(k)] = Place(n);
+            });
         } else if (field == "radius") {
-            sphere.radius = ReadPositive(field, "the radius").value;
+            const Number n = ReadPositive(field, "the radius");
+            sphere.radius = n.value;
+            place[3] = Place(n);
         } else {
             sphere.color = ReadColor(field);
         }
@@ -419,11 +457,20 @@ Scene Parser::Parse() {
         seen[k] = p;
         Expect('=', "'=' after " + Quote(key));
         if (key == "viewport_size") {
-            scene.Vw = ReadPositive(key, "the viewport width", true).value;
+            const Number w = ReadPositive(key, "the viewport width", true);
             Expect('x', "'x' between the viewport's width and height");
-            scene.Vh = ReadPositive(key, "the viewport height").value;
+            const Number h = ReadPositive(key, "the viewport height");
+            scene.Vw = w.value;
+            scene.Vh = h.value;
+            if (places_ != nullptr) {
+                places_->Vw = Place(w);
+                places_->Vh = Place(h);
+            }
         } else if (key == "projection_plane_d") {
-            scene.d = ReadPositive(key, "d").value;
+            const Number d = ReadPositive(key, "d");
+            scene.d = d.value;
+            if (places_ != nullptr)
+                places_->d = Place(d);
         } else {
             scene.background_color = ReadColor(key);
         }
@@ -455,9 +502,12 @@ void CheckText(std::string_view text, const std::string& filename) {
         const std::size_t n = Utf8Length(text, i);
         if (n == 0)
             throw SceneError(at + "the file is not valid UTF-8 here");
-        if (text[i] == '\n') {
+        if (text[i] == '\n' || text[i] == '\r') {
             ++line;
-            line_start = i + 1;
+            line_start =
+                i + ((text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ? 2 : 1);
+            i = line_start;
+            continue;
         }
         i += n;
     }
@@ -465,13 +515,16 @@ void CheckText(std::string_view text, const std::string& filename) {
 
 } // namespace
 
-Scene ParseScene(std::string_view text, const std::string& filename) {
-    CheckText(text, filename);
-    return Parser(text, filename).Parse();
+Scene ParseScene(std::string_view text, const std::string& filename, ScenePlaces* places) {
+    const std::string shown = PrintableName(filename);
+    CheckText(text, shown);
+    if (places != nullptr)
+        *places = {};
+    return Parser(text, shown, places).Parse();
 }
 
-Scene LoadSceneFile(const std::string& path) {
-    const std::string prefix = path + ": error: ";
+Scene LoadSceneFile(const std::string& path, ScenePlaces* places) {
+    const std::string prefix = PrintableName(path) + ": error: ";
     // O_NONBLOCK so that a FIFO without a writer cannot hang the open.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0)
@@ -506,7 +559,7 @@ Scene LoadSceneFile(const std::string& path) {
                          " bytes); a scene file holds at most " +
                          std::to_string(kMaxSceneFileBytes) + " bytes");
     text.resize(size);
-    return ParseScene(text, path);
+    return ParseScene(text, path, places);
 }
 
 } // namespace cgfs

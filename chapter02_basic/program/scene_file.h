@@ -3,10 +3,12 @@
 
 #include "scene.h"
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace cgfs {
 
@@ -24,10 +26,21 @@ struct SceneError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Parses `text`; `filename` only names it in messages.
-Scene ParseScene(std::string_view text, const std::string& filename);
+// Where a number was written, and as what text: kept beside the chapter's Scene
+// (which holds only the book's data) for messages about its value.
+struct ScenePlace {
+    int line = 0, col = 0;
+    std::string text;
+};
+struct ScenePlaces {
+    ScenePlace Vw, Vh, d;
+    std::vector<std::array<ScenePlace, 4>> spheres; // center x, y, z, then radius
+};
+
+// Parses `text`; `filename` only names it in messages. Fills `places` when given.
+Scene ParseScene(std::string_view text, const std::string& filename, ScenePlaces* places = nullptr);
 
 // Reads and parses the file at `path`.
-Scene LoadSceneFile(const std::string& path);
+Scene LoadSceneFile(const std::string& path, ScenePlaces* places = nullptr);
 
 } // namespace cgfs

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The real chapter02_basic against signals, limits and impatience: SIGINT, SIGTERM
+# and SIGHUP during the render and during the write remove the temporary and
+# exit 130, 143, 129, leaving an existing output untouched; a file-size limit is
+# a write error; bad output folders and missing displays fail before the render;
+# out of memory is a message, not an abort. Pass --no-memory to skip the
+# address-space limits (sanitizers reserve more address space than any limit).
+set -euo pipefail
+bin=$(realpath "$1")
+memory=1
+[ "${2:-}" = --no-memory ] && memory=0
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+temporaries() { find . -maxdepth 1 -name '.cgfs-*' | wc -l; }
+now_ms() { date +%s%3N; }
+
+# A render of several seconds: 16384 x 16384, 268 million rays.
+big=(--size 16384x16384)
+
+for sig in INT TERM HUP; do
+    case $sig in INT) want=130 ;; TERM) want=143 ;; HUP) want=129 ;; esac
+    for phase in render write; do
+        printf 'old' >out.ppm
+        "$bin" "${big[@]}" -o out.ppm 2>err.txt &
+        pid=$!
+        if [ "$phase" = render ]; then
+            sleep 0.5
+        else
+            # The write has begun once the temporary holds bytes.
+            for _ in $(seq 2000); do
+                t=$(find . -maxdepth 1 -name '.cgfs-*' -size +1k | head -1)
+                [ -n "$t" ] && break
+                kill -0 "$pid" 2>/dev/null || break
+                sleep 0.01
+            done
+            [ -n "$t" ] || fail "SIG$sig: never saw the write begin"
+        fi
+        kill -"$sig" "$pid"
+        status=0
+        wait "$pid" || status=$?
+        [ "$status" = "$want" ] || fail "SIG$sig during the $phase: exit $status, not $want"
+        [ "$(temporaries)" = 0 ] || fail "SIG$sig during the $phase: a temporary is left"
+        [ "$(cat out.ppm)" = old ] || fail "SIG$sig during the $phase: out.ppm was touched"
+        echo "SIG$sig during the $phase: exit $status, no temporary, out.ppm untouched"
+    done
+done
+
+# A file-size limit: SIGXFSZ is ignored, the write fails with EFBIG like any write error.
+status=0
+prlimit --fsize=10000 "$bin" --size 200x200 -o small.ppm 2>err.txt || status=$?
+[ "$status" = 1 ] || fail "file-size limit: exit $status, not 1"
+grep -qx "chapter02_basic: error: small.ppm: File too large" err.txt || fail "file-size limit: $(cat err.txt)"
+[ "$(temporaries)" = 0 ] && [ ! -e small.ppm ] || fail "file-size limit: a file is left"
+echo "a file-size limit is a write error: exit 1, nothing left"
+
+# Fail fast: a missing folder and a missing display, before a long render.
+for case in "-o missing/out.png" ""; do
+    start=$(now_ms)
+    status=0
+    # shellcheck disable=SC2086
+    env -u DISPLAY -u WAYLAND_DISPLAY "$bin" "${big[@]}" $case 2>err.txt || status=$?
+    elapsed=$(($(now_ms) - start))
+    [ "$status" = 1 ] || fail "'$case': exit $status, not 1"
+    [ "$elapsed" -lt 1500 ] || fail "'$case': reported after $elapsed ms, after the render"
+    echo "'${case:-no display}' fails at once ($elapsed ms): $(cat err.txt)"
+done
+
+if [ "$memory" = 1 ]; then
+    # Out of memory: a 16384 x 16384 canvas (805 MB) under a 400 MB address space.
+    for out in big.ppm big.png; do
+        status=0
+        prlimit --as=400000000 "$bin" "${big[@]}" -o "$out" 2>err.txt || status=$?
+        [ "$status" = 1 ] || fail "out of memory, $out: exit $status, not 1: $(cat err.txt)"
+        grep -qx "chapter02_basic: error: out of memory for a 16384x16384 canvas" err.txt ||
+            fail "out of memory: $(cat err.txt)"
+        [ "$(temporaries)" = 0 ] && [ ! -e "$out" ] || fail "out of memory: a file is left"
+    done
+    echo "out of memory: one line, exit 1, nothing left"
+
+    # Peak memory, scaled: at 4096 x 4096 the canvas is 50 MB; -o may hold at most
+    # 1.3 GB at 16384 x 16384, so 1.3 GB / 16 = 81 MB here.
+    for out in peak.ppm peak.png; do
+        /usr/bin/time -f %M -o rss.txt "$bin" --size 4096x4096 -o "$out"
+        kb=$(tail -1 rss.txt)
+        [ "$kb" -le 81250 ] || fail "$out at 4096x4096 peaked at $kb kB"
+        echo "-o $out at 4096x4096 peaks at $kb kB (at most 81250)"
+    done
+fi
+echo "all signal, limit and memory checks passed"
