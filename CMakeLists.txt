@@ -22,6 +22,7 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(SDL2 REQUIRED)
+find_package(SDL2_ttf REQUIRED) # the window's status strip
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb) # stb_image reads PNGs back for the tests
 find_package(PNG REQUIRED) # libpng writes PNGs row by row

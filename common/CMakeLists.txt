@@ -5,4 +5,9 @@ target_link_libraries(cgfs_common PRIVATE PkgConfig::stb PNG::PNG)
 
 # ...and the window, kept apart so tests and the fuzzer need no display library.
 add_library(cgfs_window STATIC window.cpp)
-target_link_libraries(cgfs_window PUBLIC cgfs_common PRIVATE SDL2::SDL2)
+target_link_libraries(cgfs_window PUBLIC cgfs_common PRIVATE SDL2::SDL2 SDL2_ttf::SDL2_ttf)
+# The strip's font, from Debian's fonts-dejavu-core, found where fontconfig's folders are.
+find_file(CGFS_FONT_PATH DejaVuSansMono.ttf
+  PATHS /usr/share/fonts /usr/local/share/fonts PATH_SUFFIXES truetype/dejavu dejavu TTF
+  REQUIRED)
+target_compile_definitions(cgfs_window PRIVATE CGFS_FONT_PATH="${CGFS_FONT_PATH}")

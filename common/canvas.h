@@ -41,4 +41,11 @@ int ScreenY(int Ch, int y);
 int CanvasX(int Cw, int Sx);
 int CanvasY(int Ch, int Sy);
 
+// Listing 2-2's loops, copied for the loops beside it: TEST_CASE("ForEachCanvasPixel") checks it.
+template <typename F> void ForEachCanvasPixel(int Cw, int Ch, F&& f) {
+    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++)
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
+            f(x, y);
+}
+
 } // namespace cgfs

@@ -1,7 +1,9 @@
 #include "window.h"
 
 #include <SDL.h>
+#include <SDL_ttf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,21 +12,21 @@ namespace cgfs {
 
 struct Window::Impl {
     SDL_Window* window = nullptr;
-    SDL_Renderer* renderer = nullptr;
-    SDL_Texture* texture = nullptr;
-    int width = 0, height = 0;
-    bool sdl_initialized = false;
+    TTF_Font* font = nullptr;
+    int Cw = 0, Ch = 0, width = 0, height = 0;
+    bool sdl_initialized = false, ttf_initialized = false;
 
     ~Impl() {
-        if (texture)
-            SDL_DestroyTexture(texture);
-        if (renderer)
-            SDL_DestroyRenderer(renderer);
+        if (font)
+            TTF_CloseFont(font);
+        if (ttf_initialized)
+            TTF_Quit();
         if (window)
             SDL_DestroyWindow(window);
         if (sdl_initialized)
             SDL_Quit();
     }
+    void Present() { SDL_UpdateWindowSurface(window); }
 };
 
 namespace {
@@ -52,9 +54,43 @@ int QuietSDLInit() {
     return status;
 }
 
+// Words that fit `width` pixels a line; a word longer than a line is cut by characters.
+std::vector<std::string> Wrap(TTF_Font* font, const std::string& text, int width) {
+    auto fits = [&](const std::string& s) {
+        int w = 0, h = 0;
+        return TTF_SizeUTF8(font, s.c_str(), &w, &h) == 0 && w <= width;
+    };
+    std::vector<std::string> lines;
+    std::string line;
+    std::size_t at = 0;
+    while (at <= text.size()) {
+        const std::size_t space = std::min(text.find(' ', at), text.size());
+        const std::string word = text.substr(at, space - at);
+        const std::string joined = line.empty() ? word : line + " " + word;
+        if (fits(joined)) {
+            line = joined;
+        } else {
+            if (!line.empty())
+                lines.push_back(line);
+            line = word;
+            while (line.size() > 1 && !fits(line)) {
+                std::size_t cut = line.size() - 1;
+                while (cut > 1 && !fits(line.substr(0, cut)))
+                    --cut;
+                lines.push_back(line.substr(0, cut));
+                line = line.substr(cut);
+            }
+        }
+        at = space + 1;
+    }
+    if (!line.empty())
+        lines.push_back(line);
+    return lines;
+}
+
 } // namespace
 
-Window::Window(const std::string& title, int width, int height) : impl_(std::make_unique<Impl>()) {
+Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_unique<Impl>()) {
     const std::string advice = "; use -o FILE.png to write the image instead";
     // The program's own SIGINT and SIGTERM handlers quit at once, even mid-render.
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
@@ -65,51 +101,77 @@ Window::Window(const std::string& title, int width, int height) : impl_(std::mak
     if (IsHeadlessDriver(driver))
         throw WindowError(std::string("no display (SDL video driver '") +
                           (driver ? driver : "none") + "')" + advice);
-    impl_->width = width;
-    impl_->height = height;
+    if (TTF_Init() != 0)
+        throw WindowError(std::string("cannot start SDL_ttf: ") + TTF_GetError());
+    impl_->ttf_initialized = true;
+    impl_->font = TTF_OpenFont(CGFS_FONT_PATH, 13);
+    if (!impl_->font)
+        throw WindowError(std::string("cannot open the font " CGFS_FONT_PATH ": ") +
+                          TTF_GetError());
+    impl_->Cw = Cw;
+    impl_->Ch = Ch;
+    impl_->width = std::max(Cw, kMinWidth);
+    impl_->height = Ch + kStripHeight;
     impl_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                     width, height, 0);
-    if (impl_->window)
-        impl_->renderer = SDL_CreateRenderer(impl_->window, -1, 0);
-    if (impl_->renderer)
-        impl_->texture = SDL_CreateTexture(impl_->renderer, SDL_PIXELFORMAT_RGB24,
-                                           SDL_TEXTUREACCESS_STREAMING, width, height);
-    if (!impl_->texture) {
-        throw WindowError("cannot open a " + std::to_string(width) + "x" + std::to_string(height) +
-                          " window: " + SDL_GetError() + advice);
-    }
+                                     impl_->width, impl_->height, 0);
+    SDL_Surface* surface = impl_->window ? SDL_GetWindowSurface(impl_->window) : nullptr;
+    if (!surface)
+        throw WindowError("cannot open a " + std::to_string(impl_->width) + "x" +
+                          std::to_string(impl_->height) + " window: " + SDL_GetError() + advice);
+    SDL_FillRect(surface, nullptr, SDL_MapRGB(surface->format, 255, 255, 255));
 }
 
 Window::~Window() = default;
 
 void Window::Show(const Canvas& canvas) {
-    void* pixels = nullptr;
-    int pitch = 0;
-    if (SDL_LockTexture(impl_->texture, nullptr, &pixels, &pitch) == 0) {
-        for (int Sy = 0; Sy < canvas.Ch(); ++Sy) {
-            auto* row =
-                static_cast<unsigned char*>(pixels) + static_cast<std::ptrdiff_t>(Sy) * pitch;
-            for (int Sx = 0; Sx < canvas.Cw(); ++Sx) {
-                const Color c = canvas.At(Sx, Sy);
-                row[3 * Sx + 0] = c.r;
-                row[3 * Sx + 1] = c.g;
-                row[3 * Sx + 2] = c.b;
-            }
-        }
-        SDL_UnlockTexture(impl_->texture);
+    SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
+    if (!surface)
+        return;
+    // The canvas's bytes are RGB rows from the top: converted in one call, no copy kept.
+    const int w = std::min(canvas.Cw(), surface->w), h = std::min(canvas.Ch(), surface->h);
+    SDL_LockSurface(surface);
+    SDL_ConvertPixels(w, h, SDL_PIXELFORMAT_RGB24, canvas.Pixels().data(), canvas.Cw() * 3,
+                      surface->format->format, surface->pixels, surface->pitch);
+    SDL_UnlockSurface(surface);
+    impl_->Present();
+}
+
+void Window::SetStatus(const std::vector<std::string>& lines) {
+    SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
+    if (!surface)
+        return;
+    SDL_Rect strip{0, impl_->Ch, impl_->width, kStripHeight};
+    SDL_FillRect(surface, &strip, SDL_MapRGB(surface->format, 32, 34, 40));
+    // Right of a narrow canvas, the strip's color too, so the canvas's edge shows.
+    if (impl_->width > impl_->Cw) {
+        SDL_Rect side{impl_->Cw, 0, impl_->width - impl_->Cw, impl_->Ch};
+        SDL_FillRect(surface, &side, SDL_MapRGB(surface->format, 32, 34, 40));
     }
-    SDL_RenderClear(impl_->renderer);
-    SDL_RenderCopy(impl_->renderer, impl_->texture, nullptr, nullptr);
-    SDL_RenderPresent(impl_->renderer);
+    const int margin = 6, line_height = TTF_FontLineSkip(impl_->font);
+    int y = impl_->Ch + margin;
+    for (const std::string& text : lines)
+        for (const std::string& line : Wrap(impl_->font, text, impl_->width - 2 * margin)) {
+            if (y + line_height > impl_->Ch + kStripHeight)
+                break;
+            SDL_Surface* rendered =
+                TTF_RenderUTF8_Blended(impl_->font, line.c_str(), SDL_Color{230, 230, 230, 255});
+            if (rendered) {
+                SDL_Rect at{margin, y, rendered->w, rendered->h};
+                SDL_BlitSurface(rendered, nullptr, surface, &at);
+                SDL_FreeSurface(rendered);
+            }
+            y += line_height;
+        }
+    impl_->Present();
 }
 
 void Window::SetTitle(const std::string& title) {
     SDL_SetWindowTitle(impl_->window, title.c_str());
 }
 
-WindowEvent Window::WaitEvent() {
+WindowEvent Window::WaitEvent(int timeout_ms) {
     SDL_Event e;
-    while (SDL_WaitEvent(&e)) {
+    while (SDL_WaitEventTimeout(&e, timeout_ms)) {
         switch (e.type) {
         case SDL_QUIT:
             return {WindowEvent::quit};
@@ -121,17 +183,12 @@ WindowEvent Window::WaitEvent() {
                 return {WindowEvent::key_press, static_cast<char>(k)};
             break;
         }
-        case SDL_MOUSEMOTION: {
-            // Window and canvas can differ in size when a window manager resizes it.
-            int w = 0, h = 0;
-            SDL_GetWindowSize(impl_->window, &w, &h);
-            WindowEvent m{WindowEvent::mouse_move};
-            m.Sx =
-                w > 0 ? static_cast<int>(static_cast<long long>(e.motion.x) * impl_->width / w) : 0;
-            m.Sy = h > 0 ? static_cast<int>(static_cast<long long>(e.motion.y) * impl_->height / h)
-                         : 0;
-            return m;
-        }
+        case SDL_MOUSEMOTION:
+            return {WindowEvent::mouse_move, 0, e.motion.x, e.motion.y};
+        case SDL_MOUSEBUTTONDOWN:
+            if (e.button.button == SDL_BUTTON_LEFT)
+                return {WindowEvent::click, 0, e.button.x, e.button.y};
+            break;
         case SDL_WINDOWEVENT:
             if (e.window.event == SDL_WINDOWEVENT_EXPOSED ||
                 e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED)
@@ -141,7 +198,7 @@ WindowEvent Window::WaitEvent() {
             break;
         }
     }
-    return {WindowEvent::quit};
+    return {WindowEvent::timeout};
 }
 
 } // namespace cgfs

@@ -150,6 +150,11 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
          "option --probe given twice: --probe '0,0' and --probe '1,1'"},
         {{"-o", out, "--", "a.scene", "--size", "8x8"},
          "more than one scene file: 'a.scene' and '--size'"},
+        {{"--view", "depth-map", "-o", out},
+         "--view 'depth-map': expected one of image, viewport, discriminant, depth, regions or "
+         "error"},
+        {{"--view", "depth", "--probe", "0,0"},
+         "--probe prints text; it cannot be combined with --view"},
         {{"--size", "8x8\n", "-o", out},
          "--size '8x8\\n': expected WxH, two whole numbers such as 600x600"},
     };
@@ -272,6 +277,22 @@ TEST_CASE("command line: leading zeros and '--'") {
     const Run dashed = RunWith({"--size", "4x4", "-o", out, "--", (dir / "-s.scene").string()});
     CHECK(dashed.status == 0);
     CHECK(dashed.err.empty());
+}
+
+TEST_CASE("command line: --view writes the view's pixels; error prints its count") {
+    const fs::path dir = FreshFolder("view");
+    const std::string scene = CGFS_SOURCE_DIR "/chapter02_basic/scenes/extreme/telephoto_1e8.scene";
+    const std::string out = (dir / "error.ppm").string();
+    const Run run = RunWith({scene, "--size", "200x200", "--view", "error", "-o", out});
+    CHECK(run.status == 0);
+    Canvas book(200, 200), exact(200, 200);
+    RenderVariant(Variant{}, LoadSceneFile(scene), book);
+    RenderVariant(Variant{Precision::exact}, LoadSceneFile(scene), exact);
+    CHECK(run.err ==
+          std::to_string(DifferingPixels(book, exact)) + " pixels differ from the exact image\n");
+    Canvas view(200, 200);
+    RenderView(View::error, Variant{}, LoadSceneFile(scene), view);
+    CHECK(Slurp(out) == EncodeImage(ImageFormat::ppm, view));
 }
 
 TEST_CASE("command line: a range error names the number's line and column") {

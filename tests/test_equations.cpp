@@ -1,4 +1,6 @@
-// One TEST_CASE per equation label of ../shared/book/README.md (E1..E13).
+// One TEST_CASE per equation of Chapter 2 of Gabriel Gambetta's Computer Graphics from Scratch,
+// https://gabrielgambetta.com/computer-graphics-from-scratch/02-basic-raytracing.html; the book
+// numbers none, so E1..E13 are this repository's labels for them, in the chapter's order.
 
 #include "canvas_to_viewport.h"
 #include "intersect_ray_sphere.h"
@@ -15,7 +17,6 @@ using namespace cgfs;
 using V3 = Vec3<double>;
 
 namespace {
-
 const double inf = std::numeric_limits<double>::infinity();
 
 Scene ViewportScene(double Vw, double Vh, double d) {
@@ -34,7 +35,6 @@ const Sphere kAhead{{0, 0, 3}, 1, {255, 0, 0}};
 // The red sphere of Figure 2-10 seen through canvas pixel (40, -120) of 600 x 600.
 const Sphere kRed{{0, -1, 3}, 1, {255, 0, 0}};
 const V3 kRedRay = CanvasToViewport(40, -120, 600, 600, Scene{});
-
 } // namespace
 
 TEST_CASE("E1") {

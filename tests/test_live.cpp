@@ -1,8 +1,15 @@
 // The window's live controls: what P and F switch to, and what the title says.
 
 #include "program/live.h"
+#include "variants/probe.h"
+
+#include "fresh_folder.h"
 
 #include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 using namespace cgfs;
 
@@ -32,11 +39,96 @@ TEST_CASE("window keys") {
         const Variant exact{Precision::exact, Quadratic::book};
         CHECK(NextQuadratic(exact) == exact);
     }
-    SUBCASE("the title names the chapter, the variant, the time and the probe") {
-        CHECK(WindowTitle(Variant{}, 12.34, "") ==
-              "Computer Graphics from Scratch - Chapter 2: Basic Raytracing | double/book 12.3 ms");
-        CHECK(WindowTitle(Variant{Precision::exact, Quadratic::book}, 0.05, "C=(1,2) background") ==
-              "Computer Graphics from Scratch - Chapter 2: Basic Raytracing | exact 0.1 ms | "
-              "C=(1,2) background");
+    SUBCASE("the title is short: the chapter, the variant, the time") {
+        CHECK(WindowTitle(Variant{}, 12.34) ==
+              "Chapter 2: Basic Raytracing | double/book | 12.3 ms");
+        CHECK(WindowTitle(Variant{Precision::exact, Quadratic::book}, 0.05) ==
+              "Chapter 2: Basic Raytracing | exact | 0.1 ms");
+    }
+}
+
+namespace {
+
+std::string ProbeOf(const Scene& scene, int x, int y, const Variant& variant) {
+    std::ostringstream text;
+    PrintProbe(text, scene, 600, 600, x, y, variant);
+    return text.str();
+}
+
+} // namespace
+
+TEST_CASE("window strip") {
+    const Scene scene = Figure2_10Scene();
+    SUBCASE("the probe of a hit: the chosen sphere's a, b, c, discriminant, roots and color") {
+        const auto lines = StripProbe(ProbeOf(scene, 0, -150, Variant{}));
+        REQUIRE(lines.size() == 3);
+        CHECK(lines[0] == "C = (0, -150)  V = (0, -0.25, 1)");
+        CHECK(lines[1] == "sphere 0: a = 1.0625  b = -6.5  c = 9  discriminant = 4");
+        CHECK(lines[2] == "t1 = 4  t2 = 2.1176470588235294  color (255, 0, 0)");
+        const auto exact = StripProbe(ProbeOf(scene, 0, -150, Variant{Precision::exact}));
+        REQUIRE(exact.size() == 3);
+        CHECK(exact[1] == "sphere 0: a = 17/16  b = -13/2  c = 9  discriminant = 4");
+    }
+    SUBCASE("the probe of a miss: the background") {
+        const auto lines = StripProbe(ProbeOf(scene, -300, 299, Variant{}));
+        REQUIRE(lines.size() == 2);
+        CHECK(lines[1] == "TraceRay: background, no root in [t_min, t_max]; color (255, 255, 255)");
+    }
+    SUBCASE("the lines: scene, variant, view, time and rays per second first; keys last") {
+        StripState s;
+        s.scene_name = "Figure 2-10";
+        s.variant = Variant{Precision::long_double, Quadratic::stable};
+        s.view = View::error;
+        s.stats.differing_pixels = 42;
+        s.render_ms = 12.5;
+        s.rays = 360000;
+        s.probe = {"probe line"};
+        const auto lines = StripLines(s);
+        REQUIRE(lines.size() == 4);
+        CHECK(lines[0] == "Figure 2-10 | long-double/stable | view error | 12.5 ms, 28.8 Mrays/s");
+        CHECK(lines[1] == "42 pixels differ from the exact image (magenta); the rest faded");
+        CHECK(lines[2] == "probe line");
+        CHECK(lines[3] == "keys: V view  P precision  F formula  R reload  S save  Q quit");
+        s.error = "s.scene:3:1: error: unknown key 'x'";
+        CHECK(StripLines(s)[2] == s.error);
+    }
+}
+
+TEST_CASE("window: the scene file's watch") {
+    const auto dir = FreshFolder("watch");
+    const std::string path = (dir / "s.scene").string();
+    std::ofstream(path) << "one";
+    using namespace std::chrono_literals;
+    FileWatch watch(path, 100ms);
+    auto t = FileWatch::Clock::now();
+    CHECK_FALSE(watch.Poll(t));
+    SUBCASE("rewritten in place: once, after it settles") {
+        std::ofstream(path) << "two, longer";
+        CHECK_FALSE(watch.Poll(t += 10ms)); // just seen
+        CHECK_FALSE(watch.Poll(t += 50ms)); // not yet settled
+        CHECK(watch.Poll(t += 60ms));
+        CHECK_FALSE(watch.Poll(t += 200ms)); // once
+    }
+    SUBCASE("emptied, then rewritten: read once it has stayed the same") {
+        std::ofstream(path).close();
+        CHECK_FALSE(watch.Poll(t += 10ms));
+        std::ofstream(path) << "three";
+        CHECK_FALSE(watch.Poll(t += 90ms));
+        CHECK_FALSE(watch.Poll(t += 50ms));
+        CHECK(watch.Poll(t += 60ms));
+    }
+    SUBCASE("replaced by rename, as editors do") {
+        std::ofstream(dir / "new") << "one"; // same size, another inode
+        std::filesystem::rename(dir / "new", path);
+        CHECK_FALSE(watch.Poll(t += 10ms));
+        CHECK(watch.Poll(t += 150ms));
+    }
+    SUBCASE("deleted, then created again") {
+        std::filesystem::remove(path);
+        CHECK_FALSE(watch.Poll(t += 10ms));
+        CHECK_FALSE(watch.Poll(t += 500ms)); // gone: nothing to read
+        std::ofstream(path) << "four";
+        CHECK_FALSE(watch.Poll(t += 10ms));
+        CHECK(watch.Poll(t += 150ms));
     }
 }

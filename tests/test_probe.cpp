@@ -1,7 +1,7 @@
-// --probe X,Y: its numbers for known pixels, its option forms, and its choice
-// against TraceRay's.
+// --probe X,Y: its numbers for known pixels, its option forms, its choices against the listings'.
 
 #include "program/app.h"
+#include "program/scene_file.h"
 #include "trace_ray.h"
 #include "variants/exact_render.h"
 #include "variants/intersect_ray_sphere_stable.h"
@@ -9,7 +9,9 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -24,8 +26,7 @@ const Variant kDouble{Precision::double_, Quadratic::book};
 const Variant kFloat{Precision::float_, Quadratic::book};
 const Variant kLongDouble{Precision::long_double, Quadratic::book};
 
-// The probe's lines as name -> value; a sphere's lines as "sphere I: name".
-// Checks on the way that every value starts in one column.
+// The probe's lines as name -> value, "sphere I: name" for a sphere's; every value in one column.
 std::map<std::string, std::string> Parse(const std::string& text) {
     std::map<std::string, std::string> values;
     std::istringstream in(text);
@@ -99,8 +100,7 @@ TEST_CASE("probe: the center pixel (0, 0) of Figure 2-10 at 600 x 600") {
     CHECK(v["sphere 0: t1"] == "3");
     CHECK(v["sphere 0: t2"] == "3");
     CHECK(v["sphere 0: t1 in [t_min, t_max]"] == "yes");
-    // Blue and green: b = -8, c = 19, disc = 64 - 76; Listing 2-5 returns inf, inf,
-    // which [1, inf] does hold, but inf < closest_t never does.
+    // Blue and green: b = -8, c = 19, disc = 64 - 76 < 0, so Listing 2-5 returns inf, inf.
     for (const char* s : {"sphere 1: ", "sphere 2: "}) {
         CHECK(v[std::string(s) + "b = 2<CO, D>"] == "-8");
         CHECK(v[std::string(s) + "c = <CO, CO> - r^2"] == "19");
@@ -376,13 +376,15 @@ TEST_CASE("probe: --precision exact, rationals and exact decisions") {
             for (int y = -Ch / 2; y < (Ch + 1) / 2; ++y) {
                 auto v = Parse(ProbeText(s, Cw, Ch, x, y, exact));
                 // The nearest root the probe itself finds in [t_min, t_max], earlier sphere on
-                // ties.
-                int nearest = -1;
+                // ties; and a bare "yes" on exactly the roots that became closest_t in turn.
+                int nearest = -1, last_closer = -1;
                 long double nearest_t = std::numeric_limits<long double>::infinity();
+                long double closest_t = nearest_t;
                 for (std::size_t i = 0; i < s.spheres.size(); ++i)
                     for (const char* root : {"t1", "t2"}) {
                         const std::string key = "sphere " + std::to_string(i) + ": " + root;
-                        if (v[key + " in [t_min, t_max]"] != "yes")
+                        const std::string in_range = v[key + " in [t_min, t_max]"];
+                        if (in_range.rfind("yes", 0) != 0)
                             continue;
                         const long double t = std::strtold(v[key + ", rounded"].c_str(), nullptr);
                         CHECK(t >= 1);
@@ -390,7 +392,16 @@ TEST_CASE("probe: --precision exact, rationals and exact decisions") {
                             nearest_t = t;
                             nearest = static_cast<int>(i);
                         }
+                        if (in_range == "yes") {
+                            CHECK(t <= closest_t); // rounding may make a smaller t equal
+                            closest_t = t;
+                            last_closer = static_cast<int>(i);
+                        } else {
+                            CHECK(in_range == "yes, but not < closest_t");
+                            CHECK(t >= closest_t);
+                        }
                     }
+                CHECK(last_closer == nearest);
                 CHECK(v["closest_sphere"] ==
                       (nearest < 0 ? std::string("NULL (background)") : std::to_string(nearest)));
                 const Color painted = canvas.At(ScreenX(Cw, x), ScreenY(Ch, y));
@@ -400,4 +411,130 @@ TEST_CASE("probe: --precision exact, rationals and exact decisions") {
                 CHECK(r.t == nearest_t);
             }
     }
+}
+
+TEST_CASE("probe: a root in [t_min, t_max] but not < closest_t says why it does not count") {
+    const Variant exact{Precision::exact, Quadratic::book};
+    SUBCASE("Figure 2-10, pixel (0, 0): blue and green missed, red's double root") {
+        auto v = Parse(ProbeText(Figure2_10Scene(), 600, 600, 0, 0, kDouble));
+        // A miss is Listing 2-5's inf, inf: in [1, inf], but inf < closest_t never holds.
+        for (const std::string s : {"sphere 1: ", "sphere 2: "})
+            for (const std::string t : {"t1", "t2"}) {
+                CHECK(v[s + t] == "inf");
+                CHECK(v[s + t + " in [t_min, t_max]"] ==
+                      "yes, but inf is never < closest_t: no hit");
+            }
+        // Tangent: t1 = 3 became closest_t; t2 = 3 only ties it.
+        CHECK(v["sphere 0: t1 in [t_min, t_max]"] == "yes");
+        CHECK(v["sphere 0: t2 in [t_min, t_max]"] == "yes, but not < closest_t");
+        CHECK(v["closest_sphere"] == "0");
+        auto e = Parse(ProbeText(Figure2_10Scene(), 600, 600, 0, 0, exact));
+        CHECK(e["sphere 0: t1 in [t_min, t_max]"] == "yes");
+        CHECK(e["sphere 0: t2 in [t_min, t_max]"] == "yes, but not < closest_t");
+        CHECK(e.count("sphere 1: t1 in [t_min, t_max]") == 0); // "none, the ray misses"
+    }
+    SUBCASE("crossing.scene, pixel (158, 0): red hidden inside the gray sphere before it") {
+        const Scene scene = LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/crossing.scene");
+        for (const Variant& variant : {kDouble, exact}) {
+            CAPTURE(Name(variant));
+            auto v = Parse(ProbeText(scene, 600, 600, 158, 0, variant));
+            // Gray's far side t1 became closest_t, then its near side t2; red's, between, never.
+            CHECK(v["sphere 2: t1 in [t_min, t_max]"] == "yes");
+            CHECK(v["sphere 2: t2 in [t_min, t_max]"] == "yes");
+            CHECK(v["sphere 3: t1 in [t_min, t_max]"] == "yes, but not < closest_t");
+            CHECK(v["sphere 3: t2 in [t_min, t_max]"] == "yes, but not < closest_t");
+            CHECK(v["closest_sphere"] == "2");
+        }
+    }
+}
+
+namespace {
+
+// Every scene the repository ships, the built-in one first.
+std::vector<std::pair<std::string, Scene>> ShippedScenes() {
+    std::vector<std::pair<std::string, Scene>> scenes = {{"built-in", Figure2_10Scene()}};
+    for (const char* folder : {"/chapter02_basic/scenes", "/chapter02_basic/scenes/extreme"})
+        for (const auto& entry :
+             std::filesystem::directory_iterator(CGFS_SOURCE_DIR + std::string(folder)))
+            if (entry.path().extension() == ".scene")
+                scenes.emplace_back(entry.path().filename().string(),
+                                    LoadSceneFile(entry.path().string()));
+    return scenes;
+}
+
+template <typename T> bool Same(T a, T b) {
+    return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+// E13 from the probe's own a, b and discriminant, in Listing 2-5's operations: its roots
+// come out bit for bit unless QuadraticCoefficients or BookDiscriminant strayed from it.
+template <typename T> void CheckBookRoots(const Scene& scene, int Cw, int Ch, int x, int y) {
+    const PixelProbe<T> p =
+        ProbePixel<T, IntersectRaySphere<T>, BookDiscriminant<T>>(scene, Cw, Ch, x, y);
+    for (const SphereProbe<T>& s : p.spheres) {
+        const T a = s.quadratic.a, b = s.quadratic.b, discriminant = s.discriminant;
+        if (discriminant < 0) {
+            CHECK((std::isinf(s.t1) && std::isinf(s.t2)));
+            continue;
+        }
+        CHECK(Same(s.t1, (-b + std::sqrt(discriminant)) / (2 * a)));
+        CHECK(Same(s.t2, (-b - std::sqrt(discriminant)) / (2 * a)));
+    }
+}
+
+} // namespace
+
+TEST_CASE("probe: on every shipped scene, Listing 2-5's roots and Render's pixels") {
+    const int Cw = 21, Ch = 15;
+    int scenes = 0;
+    for (const auto& [name, scene] : ShippedScenes()) {
+        CAPTURE(name);
+        ++scenes;
+        for (const Variant& variant : AllVariants()) {
+            if (CheckRange(variant, scene))
+                continue; // refused: nothing renders
+            CAPTURE(Name(variant));
+            Canvas canvas(Cw, Ch);
+            RenderVariant(variant, scene, canvas);
+            ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+                CHECK(Probe(scene, Cw, Ch, x, y, variant).color ==
+                      canvas.At(ScreenX(Cw, x), ScreenY(Ch, y)));
+            });
+        }
+        ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+            if (!CheckRange(kFloat, scene))
+                CheckBookRoots<float>(scene, Cw, Ch, x, y);
+            CheckBookRoots<double>(scene, Cw, Ch, x, y);
+            CheckBookRoots<long double>(scene, Cw, Ch, x, y);
+        });
+    }
+    CHECK(scenes == 16);
+}
+
+TEST_CASE("probe: exact V, a, b, c equal double's where double is exact") {
+    // Binary fractions with few bits on a 16 x 16 canvas: every double below is exact, so the
+    // exact probe's rationals must be the same numbers unless its copy of the listings strayed.
+    Scene scene = Figure2_10Scene();
+    scene.spheres.push_back({{-0.375, 0.25, 1.5}, 0.75, {0, 0, 0}});
+    const Variant exact{Precision::exact, Quadratic::book};
+    auto value = [](const std::string& text) { // "p/q" or "p"
+        const std::size_t slash = text.find('/');
+        if (slash == std::string::npos)
+            return std::strtod(text.c_str(), nullptr);
+        return std::strtod(text.substr(0, slash).c_str(), nullptr) /
+               std::strtod(text.substr(slash + 1).c_str(), nullptr);
+    };
+    std::vector<std::string> keys = {"V_x = C_x * V_w / C_w", "V_y = C_y * V_h / C_h", "V_z = d"};
+    for (int i = 0; i < 4; ++i)
+        for (const char* key :
+             {"a = <D, D>", "b = 2<CO, D>", "c = <CO, CO> - r^2", "discriminant = b^2 - 4ac"})
+            keys.push_back("sphere " + std::to_string(i) + ": " + key);
+    ForEachCanvasPixel(16, 16, [&](int x, int y) {
+        auto d = Parse(ProbeText(scene, 16, 16, x, y, kDouble));
+        auto e = Parse(ProbeText(scene, 16, 16, x, y, exact));
+        for (const std::string& key : keys) {
+            CAPTURE(key);
+            CHECK(value(e[key]) == std::strtod(d[key].c_str(), nullptr));
+        }
+    });
 }

@@ -158,3 +158,23 @@ TEST_CASE("OnCanvas") {
     CHECK_FALSE(OnCanvas(600, 600, 0, -301));
     CHECK_FALSE(OnCanvas(600, 600, INT_MIN, INT_MAX));
 }
+
+TEST_CASE("ForEachCanvasPixel") {
+    // Listing 2-2's loops as render.h runs them: the same pixels, in the same order.
+    for (auto [Cw, Ch] : std::vector<std::pair<int, int>>{{5, 3}, {4, 4}, {1, 1}, {2, 7}, {6, 1}}) {
+        CAPTURE(Cw);
+        CAPTURE(Ch);
+        // V_w = C_w and V_h = C_h make D = (C_x, C_y, d) exactly.
+        Scene one;
+        one.Vw = Cw;
+        one.Vh = Ch;
+        one.spheres = {{{0, 0, 5}, 1, kRed}};
+        Canvas canvas(Cw, Ch);
+        traced.clear();
+        Render<double, RecordRay>(one, canvas);
+        std::vector<Vec3<double>> visited;
+        ForEachCanvasPixel(Cw, Ch, [&](int x, int y) { visited.emplace_back(x, y, 1); });
+        CHECK(visited == traced);
+        CHECK(visited.size() == static_cast<std::size_t>(Cw * Ch));
+    }
+}

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Runs the real chapter02_basic in an X server (Xvfb) and checks that its
-# window shows exactly the canvas that -o writes, that S saves it, that Q and
-# Esc quit, and that with no display it exits 1 suggesting -o.
+# window's canvas is exactly what -o writes for the current view, that the
+# strip below it shows the numbers and follows the mouse and the keys, that a
+# click prints --probe, that an edited scene reloads, that S saves, that Q,
+# Esc, closing and signals quit, and that with no display it exits 1 suggesting -o.
 set -euo pipefail
 bin=$(realpath "$1")
+here=$(dirname "$(realpath "$0")")
 # An extreme scene whose variants render differently (docs/accuracy.md).
-scene=$(realpath "$(dirname "$0")/../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
-for tool in xvfb-run xdotool import compare openbox; do
+scene=$(realpath "$here/../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
+for tool in xvfb-run xdotool import compare convert openbox; do
     command -v "$tool" >/dev/null || { echo "window test needs $tool (.ci/install-deps)"; exit 1; }
 done
 work=$(mktemp -d)
@@ -26,44 +29,41 @@ done
 
 cat >inside.sh <<'INSIDE'
 set -euo pipefail
-bin=$1
-fail() { echo "FAIL: $*"; exit 1; }
+source "$1"
+bin=$2 scene=$3
 
-# Waits for the window, then until a screenshot of it equals expected.png.
-wait_for_image() {
-    local wid=$1 expected=$2
+title_has() {
+    local wid=$1 want=$2
     for _ in $(seq 50); do
-        import -window "$wid" shot.png 2>/dev/null || true
-        if [ -f shot.png ] && [ "$(compare -metric AE "$expected" shot.png null: 2>&1 || true)" = 0 ]; then
-            return 0
-        fi
-        sleep 0.2
-    done
-    fail "the window does not show $expected: $(compare -metric AE "$expected" shot.png null: 2>&1)"
-}
-
-wait_exit() {
-    local pid=$1
-    for _ in $(seq 50); do
-        kill -0 "$pid" 2>/dev/null || { wait "$pid"; return $?; }
+        case "$(xdotool getwindowname "$wid")" in *"$want"*) return 0 ;; esac
         sleep 0.1
     done
-    kill "$pid"; fail "the program did not quit"
+    fail "title '$(xdotool getwindowname "$wid")' lacks '$want'"
 }
 
 "$bin" >out.txt 2>err.txt &
 pid=$!
-wid=$(timeout 20 xdotool search --sync --name "Chapter 2: Basic Raytracing" | head -1)
-[ -n "$wid" ] || fail "no window titled 'Chapter 2: Basic Raytracing'"
-title=$(xdotool getwindowname "$wid")
-case "$title" in
-"Computer Graphics from Scratch - Chapter 2: Basic Raytracing | double/book "*" ms"*) ;;
-*) fail "title is '$title'" ;;
-esac
+wid=$(find_window)
+title_has "$wid" "Chapter 2: Basic Raytracing | double/book | "
 eval "$(xdotool getwindowgeometry --shell "$wid")"
-[ "$WIDTH" = 600 ] && [ "$HEIGHT" = 600 ] || fail "window is ${WIDTH}x${HEIGHT}"
-wait_for_image "$wid" expected.png
-echo "window shows the 600x600 render"
+[ "$WIDTH" = 600 ] && [ "$HEIGHT" = 740 ] || fail "window is ${WIDTH}x${HEIGHT}, not 600x740"
+wait_for_canvas "$wid" 600x600 expected.png
+echo "the window's canvas is the 600x600 render; the window is 600x740 with its strip"
+
+strip_shot "$wid" 600x600 strip0.png
+[ "$(convert strip0.png -format %k info:)" -gt 2 ] || fail "the strip shows no text"
+xdotool mousemove --window "$wid" 300 449
+wait_strip_change "$wid" 600x600 strip0.png
+cp strip_now.png strip1.png
+echo "the strip is there and changes when the mouse moves"
+
+# A click prints exactly what --probe prints for that pixel: S_y = 449 is C_y = -150.
+"$bin" --probe 0,-150 >probe.txt
+xdotool click 1
+for _ in $(seq 50); do grep -q '^color ' out.txt && break; sleep 0.1; done
+sed -n '/^variant /,/^color /p' out.txt >clicked.txt
+diff probe.txt clicked.txt >/dev/null || fail "the click printed: $(cat clicked.txt)"
+echo "a click at screen (300, 449) prints --probe 0,-150"
 
 xdotool windowfocus --sync "$wid"
 xdotool key s
@@ -72,20 +72,52 @@ grep -q "saved chapter02_basic-1.png" out.txt || fail "S did not save: $(cat out
 [ "$(compare -metric AE expected.png chapter02_basic-1.png null: 2>&1)" = 0 ] || fail "saved image differs"
 echo "S saved chapter02_basic-1.png, equal to the render"
 
+# V cycles the views; each canvas is that view's -o render, and S saves the view.
+for view in viewport discriminant depth regions error image; do
+    "$bin" --view "$view" -o "view_$view.png" 2>/dev/null
+    xdotool key v
+    wait_for_canvas "$wid" 600x600 "view_$view.png"
+    echo "V: the canvas shows --view $view"
+done
+wait_strip_change "$wid" 600x600 strip1.png
+
 xdotool key q
 wait_exit "$pid" || fail "Q: exit status $?"
 echo "Q quits with status 0"
 
+# A narrow canvas: the window widens to 600 for the strip, the canvas stays top-left.
 "$bin" --size 101x57 -o small.png
 "$bin" --size 101x57 >out.txt 2>err.txt &
 pid=$!
-wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
-wait_for_image "$wid" small.png
-echo "window shows the 101x57 render"
+wid=$(find_window)
+eval "$(xdotool getwindowgeometry --shell "$wid")"
+[ "$WIDTH" = 600 ] && [ "$HEIGHT" = 197 ] || fail "window is ${WIDTH}x${HEIGHT}, not 600x197"
+wait_for_canvas "$wid" 101x57 small.png
+echo "window shows the 101x57 render at its top-left"
 xdotool windowfocus --sync "$wid"
 xdotool key Escape
 wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
+
+# Signals: SIGTERM while the window is busy rendering, SIGINT while it waits.
+"$bin" --size 6000x6000 --precision long-double --quadratic stable >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+sleep 0.5
+kill -TERM "$pid"
+status=0
+for _ in $(seq 5); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$pid" 2>/dev/null && fail "a busy window ignored SIGTERM for half a second"
+wait "$pid" || status=$?
+[ "$status" = 143 ] || fail "SIGTERM: exit $status, not 143"
+"$bin" --size 64x64 >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+sleep 0.3
+kill -INT "$pid"
+for _ in $(seq 5); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$pid" 2>/dev/null && fail "an idle window ignored SIGINT for half a second"
+echo "SIGTERM quits a busy window, SIGINT an idle one, at once"
 
 # Closing the window through a window manager (openbox closes on Alt+F4 by
 # sending WM_DELETE_WINDOW) quits too.
@@ -94,21 +126,17 @@ wm=$!
 sleep 1
 "$bin" --size 64x64 >out.txt 2>err.txt &
 pid=$!
-wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
+wid=$(find_window)
 xdotool windowactivate --sync "$wid" 2>/dev/null || xdotool windowfocus --sync "$wid"
 sleep 0.5
 xdotool key alt+F4
 wait_exit "$pid" || fail "closing the window: exit status $?"
 echo "closing the window quits with status 0"
 kill "$wm"
-INSIDE
 
-cat >>inside.sh <<'INSIDE'
-
-# Live controls on an extreme scene: F and P re-render with the next variant,
-# the title names it, and the pixel under the mouse is probed. On this scene
-# the book's formula in double is visibly wrong and float is refused.
-scene=$2
+# Live controls on an extreme scene: F and P re-render with the next variant and
+# the title names it. On this scene the book's formula in double is visibly wrong
+# and float is refused.
 size=200x200
 render() { "$bin" "$scene" --size $size "$@"; }
 render --precision double -o double_book.png
@@ -120,40 +148,69 @@ render --precision exact -o exact.png
 status=0; render --precision float -o float.png 2>/dev/null || status=$?
 [ "$status" = 2 ] || fail "float was not refused on $scene (status $status)"
 
-title_has() {
-    local wid=$1 want=$2
-    for _ in $(seq 50); do
-        case "$(xdotool getwindowname "$wid")" in *"$want"*) return 0 ;; esac
-        sleep 0.1
-    done
-    fail "title '$(xdotool getwindowname "$wid")' lacks '$want'"
-}
-
-# Presses a key, then waits for the window to show the image and the title to name the variant.
 press() {
     xdotool key "$1"
-    wait_for_image "$wid" "$2"
-    title_has "$wid" "| $3 "
+    wait_for_canvas "$wid" $size "$2"
+    title_has "$wid" "| $3 |"
     echo "$1 switched to $3 and the window shows its render"
 }
 
 render >out.txt 2>err.txt &
 pid=$!
-wid=$(timeout 20 xdotool search --sync --name "Chapter 2" | head -1)
-wait_for_image "$wid" double_book.png
-title_has "$wid" "| double/book "
+wid=$(find_window)
+wait_for_canvas "$wid" $size double_book.png
+title_has "$wid" "| double/book |"
 xdotool windowfocus --sync "$wid"
 press f double_stable.png double/stable
 press p long_double_stable.png long-double/stable
 press p exact.png exact
 press p double_stable.png double/stable # float cannot hold the scene: skipped
 press f double_book.png double/book
-xdotool mousemove --window "$wid" 100 40
-title_has "$wid" "| C = (0, 59): "
-echo "the title probes the pixel under the mouse: $(xdotool getwindowname "$wid")"
+xdotool key q
+wait_exit "$pid" || fail "Q: exit status $?"
+
+# The scene reloads as it is edited: in place, by rename, a broken edit and its fix.
+version() { # a sphere at x = $1 with color $2
+    printf 'viewport_size = 1 x 1\nprojection_plane_d = 1\nsphere {\n  center = (%s, 0, 4)\n  radius = 1\n  color = (%s)\n}\n' "$1" "$2"
+}
+version 0 "255, 0, 0" >live.scene
+"$bin" live.scene --size 120x90 -o v1.png
+"$bin" live.scene --size 120x90 >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+wait_for_canvas "$wid" 120x90 v1.png
+version 1 "0, 0, 255" >v2.scene
+"$bin" v2.scene --size 120x90 -o v2.png
+cat v2.scene >live.scene # rewritten in place
+wait_for_canvas "$wid" 120x90 v2.png
+echo "an in-place rewrite reloads"
+version -1 "0, 200, 0" >v3.scene
+"$bin" v3.scene --size 120x90 -o v3.png
+cp v3.scene tmp.scene && mv tmp.scene live.scene # replaced by rename, as editors do
+wait_for_canvas "$wid" 120x90 v3.png
+echo "a rename over the file reloads"
+strip_shot "$wid" 120x90 strip_good.png
+printf 'viewport_size = 1 x 1\nprojection_plane_d = 1\nsphere {\n  center = (0, 0, 4\n' >live.scene
+for _ in $(seq 50); do grep -q "live.scene:5:1: error: " err.txt && break; sleep 0.1; done
+grep -q "live.scene:5:1: error: " err.txt || fail "a broken edit printed: $(cat err.txt)"
+wait_strip_change "$wid" 120x90 strip_good.png
+wait_for_canvas "$wid" 120x90 v3.png
+echo "a broken edit keeps the last image and shows $(grep error: err.txt | tail -1)"
+xdotool windowfocus --sync "$wid"
+xdotool key v # the view survives a reload
+version 0.5 "90, 90, 90" >v4.scene
+"$bin" v4.scene --size 120x90 --view viewport -o v4.png
+cat v4.scene >live.scene
+wait_for_canvas "$wid" 120x90 v4.png
+echo "fixing the file brings the image back, in the current view"
+rm live.scene
+sleep 0.5
+version 0.5 "90, 90, 90" >live.scene
+sleep 0.5
+kill -0 "$pid" || fail "the window quit when its scene file was deleted"
 xdotool key q
 wait_exit "$pid" || fail "Q: exit status $?"
 INSIDE
 
-xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$bin" "$scene"
+xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$here/window_lib.sh" "$bin" "$scene"
 echo "window test passed"

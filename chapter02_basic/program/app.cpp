@@ -57,12 +57,16 @@ bool SameFile(const std::string& a, const std::string& b) {
 // Renders into a canvas allocated whole before the render and writes it to `output`,
 // whose temporary exists before the render so that an unwritable folder fails at once.
 int RenderToFile(const Options& options, const Scene& scene, std::ostream& err) {
+    // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
         ImageFileWriter writer(*options.output);
         Canvas canvas(options.Cw, options.Ch);
-        TimedRender(options.variant, scene, canvas);
+        ViewStats stats;
+        RenderView(options.view, options.variant, scene, canvas, &stats);
         writer.Write(canvas);
         writer.Commit();
+        if (options.view == View::error)
+            err << stats.differing_pixels << " pixels differ from the exact image\n";
         return 0;
     } catch (const ImageFileError& e) {
         err << "chapter02_basic: error: " << e.what() << "\n";

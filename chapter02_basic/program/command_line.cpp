@@ -59,6 +59,15 @@ std::pair<int, int> ParseProbe(const std::string& text) {
     return {coordinate(text.substr(0, comma)), coordinate(text.substr(comma + 1))};
 }
 
+// "image, viewport, discriminant, depth, regions or error".
+std::string ViewNames() {
+    std::string names;
+    const std::vector<View>& views = AllViews();
+    for (std::size_t i = 0; i < views.size(); ++i)
+        names += (i == 0 ? "" : i + 1 == views.size() ? " or " : ", ") + Name(views[i]);
+    return names;
+}
+
 } // namespace
 
 Options ParseCommandLine(const std::vector<std::string>& args) {
@@ -118,6 +127,12 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
                                  "': expected book or stable");
             options.variant.quadratic = *quadratic;
             quadratic_given = true;
+        } else if (auto v = value1("--view")) {
+            const auto view = ParseView(*v);
+            if (!view)
+                throw UsageError("--view '" + PrintableName(*v) + "': expected one of " +
+                                 ViewNames());
+            options.view = *view;
         } else if (auto v = value1("--probe")) {
             options.probe = ParseProbe(*v);
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -133,12 +148,14 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
         throw UsageError("--quadratic does not apply to --precision exact, which uses no formula");
     if (options.probe && options.output)
         throw UsageError("--probe prints text; it cannot be combined with -o");
+    if (options.probe && options.view != View::image)
+        throw UsageError("--probe prints text; it cannot be combined with --view");
     return options;
 }
 
 std::string Usage() {
     return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm] [--size WxH]
-                       [--precision P] [--quadratic Q] [--probe X,Y]
+                       [--precision P] [--quadratic Q] [--view V] [--probe X,Y]
 
 Renders a scene the way Chapter 2 of Computer Graphics from Scratch does
 (the built-in Figure 2-10 scene when no SCENE file is given), in a window
@@ -151,18 +168,31 @@ Options:
                       double (default), long-double, or exact (the true image)
   --quadratic Q       roots of Listing 2-5: book (default, as printed) or
                       stable (no cancellation); not with exact
+  --view V            what the picture shows (docs/views.md):
+                        image         the chapter's image (default)
+                        viewport      V of each pixel (E1..E3) as a color ramp
+                        discriminant  how many spheres each ray's line meets (E13)
+                        depth         closest_t, near light, far dark
+                        regions       Table 2-1's region of the smallest root
+                        error         pixels unlike the exact image, in magenta
+                                      (the count is printed on stderr)
   --probe X,Y         print every value computed for canvas pixel (X, Y), in
                       the book's centered coordinates, and exit
+  --                  every argument after it is a scene file
   -h, --help          print this help
 
 Window keys:
+  V                   next view: image, viewport, discriminant, depth,
+                      regions, error
   P                   next precision: float, double, long-double, exact
                       (skipping those whose range cannot hold the scene)
   F                   next formula for the roots: book, stable
-  S                   save the image as a PNG in the working folder
+  R                   reload the scene file (it also reloads when it changes)
+  S                   save the picture shown as a PNG in the working folder
   Esc, Q              quit
-The title shows the variant, the last render's time, and the probe of the
-pixel under the mouse: C_x, C_y, the sphere hit and its t.
+The strip under the picture shows the scene, the variant, the view and its
+legend, the last render's time, and the probe of the pixel under the mouse;
+a click prints that pixel's --probe on standard output.
 
 Exit status: 0 on success, 1 when the image cannot be written or no display
 is available, 2 for a bad command line or scene file.

@@ -2,6 +2,7 @@
 // The options of chapter02_basic; see Usage() or --help.
 
 #include "variants/variant.h"
+#include "variants/views.h"
 
 #include <optional>
 #include <stdexcept>
@@ -16,6 +17,7 @@ struct Options {
     std::optional<std::string> output;     // a .png or .ppm file; the window when absent
     int Cw = 600, Ch = 600;
     Variant variant;                          // --precision, --quadratic
+    View view = View::image;                  // --view
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     bool help = false;
 };

@@ -1,24 +1,71 @@
 #pragma once
 // The window's live controls, apart from SDL so that tests can check them:
-// which variant a key switches to, and what the title says.
+// which variant a key switches to, the title, the strip's lines, and the
+// watch on the scene file.
 
 #include "scene.h"
 #include "variants/variant.h"
+#include "variants/views.h"
 
+#include <chrono>
 #include <optional>
 #include <string>
+#include <sys/stat.h>
+#include <vector>
 
 namespace cgfs {
-
-inline constexpr const char* kWindowTitle =
-    "Computer Graphics from Scratch - Chapter 2: Basic Raytracing";
 
 // P: the next precision (float, double, long-double, exact, around) whose
 // range holds the scene; F: the other formula for the roots.
 Variant NextPrecision(const Variant& variant, const Scene& scene);
 Variant NextQuadratic(const Variant& variant);
 
-// "<kWindowTitle> | <variant> <ms> ms | <what is under the mouse>"
-std::string WindowTitle(const Variant& variant, double render_ms, const std::string& under_mouse);
+// "Chapter 2: Basic Raytracing | double/book | 5.4 ms": short, so that no
+// window manager cuts the variant off.
+std::string WindowTitle(const Variant& variant, double render_ms);
+
+// What the strip shows; each entry is one line before wrapping.
+struct StripState {
+    std::string scene_name; // the file's name, or "Figure 2-10"
+    Variant variant;
+    View view = View::image;
+    ViewStats stats;
+    double render_ms = 0;
+    long rays = 0;                  // Cw * Ch
+    std::vector<std::string> probe; // StripProbe's lines for the pixel under the mouse
+    std::string error;              // the last reload's error, if it failed
+};
+std::vector<std::string> StripLines(const StripState& state);
+
+// The pixel's values that the strip shows, read from --probe's text (so both
+// always agree): C, V, and for the sphere TraceRay chose a, b, c, the
+// discriminant, t1, t2 and the color, or the background.
+std::vector<std::string> StripProbe(const std::string& probe_text);
+
+// Watches a file for a change that has settled: rewritten in place, replaced by
+// rename, deleted and created again. Poll() says true once per settled change,
+// when the file has stayed the same for `settle` and exists.
+class FileWatch {
+  public:
+    using Clock = std::chrono::steady_clock;
+    explicit FileWatch(std::string path, Clock::duration settle = std::chrono::milliseconds(100));
+    bool Poll(Clock::time_point now = Clock::now());
+
+  private:
+    struct Signature {
+        bool exists = false;
+        dev_t dev = 0;
+        ino_t ino = 0;
+        off_t size = 0;
+        long mtime_s = 0, mtime_ns = 0;
+        friend bool operator==(const Signature&, const Signature&) = default;
+    };
+    Signature Read() const;
+
+    std::string path_;
+    Clock::duration settle_;
+    Signature loaded_, seen_;
+    Clock::time_point seen_at_;
+};
 
 } // namespace cgfs

@@ -7,9 +7,11 @@
 
 #include <gmpxx.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -49,8 +51,13 @@ std::string Num(Color c) {
     return Triple(std::to_string(c.r), std::to_string(c.g), std::to_string(c.b));
 }
 
-std::string YesNo(bool b) {
-    return b ? "yes" : "no";
+// Listing 2-4's test of one root: a bare "yes" only when it became closest_t, else why it did not.
+std::string InRange(bool in_range, bool closer, bool infinite) {
+    if (!in_range)
+        return "no";
+    if (closer)
+        return "yes";
+    return infinite ? "yes, but inf is never < closest_t: no hit" : "yes, but not < closest_t";
 }
 
 constexpr std::size_t kNameWidth = 36;
@@ -121,9 +128,9 @@ void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, cons
         Line(out, "  c = <CO, CO> - r^2", Num(s.quadratic.c));
         Line(out, discriminant_name, Num(s.discriminant));
         Line(out, "  t1", Num(s.t1));
-        Line(out, "  t1 in [t_min, t_max]", YesNo(s.t1_in_range));
+        Line(out, "  t1 in [t_min, t_max]", InRange(s.t1_in_range, s.t1_closer, std::isinf(s.t1)));
         Line(out, "  t2", Num(s.t2));
-        Line(out, "  t2 in [t_min, t_max]", YesNo(s.t2_in_range));
+        Line(out, "  t2 in [t_min, t_max]", InRange(s.t2_in_range, s.t2_closer, std::isinf(s.t2)));
     }
     Line(out, "closest_sphere",
          p.closest_sphere < 0 ? "NULL (background)" : std::to_string(p.closest_sphere));
@@ -169,6 +176,7 @@ long double ApproximateRoot(const mpq_class& a, const mpq_class& b, const mpq_cl
 // --precision exact: the rays and coefficients as rationals, every decision exact.
 void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y) {
     const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y);
+    // Listing 2-3's and 2-5's lines in rationals, copied: "probe: exact V, a, b, c" checks them.
     const mpq_class Vx = mpq_class(x) * mpq_class(scene.Vw) / Cw;
     const mpq_class Vy = mpq_class(y) * mpq_class(scene.Vh) / Ch;
     const mpq_class Vz = mpq_class(scene.d);
@@ -191,6 +199,8 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
     Line(out, "t_min", "1");
     Line(out, "t_max", "inf");
     const mpq_class a = Vx * Vx + Vy * Vy + Vz * Vz;
+    // Listing 2-4's choice copied in rationals: "its decisions make RenderExact's image" checks it.
+    std::optional<ExactRoot> closest;
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& sphere = scene.spheres[i];
         const mpq_class COx = -mpq_class(sphere.center.x), COy = -mpq_class(sphere.center.y),
@@ -214,19 +224,27 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
                          : "two");
         if (sign < 0)
             continue;
-        // t >= 1 with a > 0: t1 iff sqrt(disc) >= 2a + b, t2 iff -sqrt(disc) >= 2a + b.
-        const mpq_class k = 2 * a + b;
-        const bool t1_in = sgn(k) <= 0 || discriminant >= k * k;
-        const bool t2_in = sgn(k) <= 0 && discriminant <= k * k;
+        // Which roots are >= t_min = 1: the exact image's own decision, for this sphere alone.
+        Scene alone = scene;
+        alone.spheres = {sphere};
+        ExactRoot nearest;
+        const bool hit = ExactScene(alone, Cw, Ch).Trace(x, y, &nearest) == 0;
         const mpq_class beta = -b / 2, quarter = discriminant / 4;
-        auto rounded = [&](bool in_range, int s) {
-            return in_range ? RoundToLongDouble(ExactRoot{a, beta, quarter, s})
-                            : ApproximateRoot(a, b, c, discriminant, s > 0);
-        };
-        Line(out, "  t1, rounded", Num(rounded(t1_in, +1)));
-        Line(out, "  t1 in [t_min, t_max]", YesNo(t1_in));
-        Line(out, "  t2, rounded", Num(rounded(t2_in, -1)));
-        Line(out, "  t2 in [t_min, t_max]", YesNo(t2_in));
+        for (const int s : {+1, -1}) {
+            const bool in_range = hit && (s > 0 || nearest.s < 0); // t2 <= t1
+            const ExactRoot root{a, beta, quarter, s};
+            // t < closest_t, decided as ExactScene::Trace decides it.
+            const bool closer =
+                in_range && (!closest || SignPlusTwoSqrts(beta - closest->beta, s, quarter,
+                                                          -closest->s, closest->disc) < 0);
+            if (closer)
+                closest = root;
+            const std::string t = s > 0 ? "  t1" : "  t2";
+            Line(out, t + ", rounded",
+                 Num(in_range ? RoundToLongDouble(root)
+                              : ApproximateRoot(a, b, c, discriminant, s > 0)));
+            Line(out, t + " in [t_min, t_max]", InRange(in_range, closer, false));
+        }
     }
     Line(out, "closest_sphere",
          trace.sphere < 0 ? "NULL (background)" : std::to_string(trace.sphere));

@@ -24,6 +24,7 @@ template <typename T> struct SphereProbe {
     T discriminant;                  // the formula's own, b^2 - 4ac for the book's
     T t1, t2;                        // what the formula returns (E13)
     bool t1_in_range, t2_in_range;   // Listing 2-4's t in [t_min, t_max]
+    bool t1_closer, t2_closer;       // ...and t < closest_t as it stood: t became closest_t
 };
 
 // Listing 2-2 to 2-5 for canvas pixel (Cx, Cy), every intermediate kept.
@@ -37,26 +38,22 @@ template <typename T> struct PixelProbe {
     Color color;
 };
 
-// The book's discriminant, b*b - 4*a*c, with Listing 2-5's operations in its
-// order; the signature of StableDiscriminant, so that either fills ProbePixel.
+// Listing 2-5's b*b - 4*a*c, copied: TEST_CASE("probe: on every shipped scene...") checks it.
+// StableDiscriminant's signature, so that either fills ProbePixel.
 template <typename T> T BookDiscriminant(const RaySphereQuadratic<T>& q, Vec3<T>, const Sphere&) {
     return q.b * q.b - 4 * q.a * q.c;
 }
 
-// Throws UsageError (exit 2 on the command line) unless (x, y) lies on the
-// Cw x Ch canvas, x in [-floor(Cw/2), ceil(Cw/2)) and likewise y.
+// Throws UsageError (exit 2 on the command line) unless OnCanvas(Cw, Ch, x, y).
 void CheckProbeCoordinates(int Cw, int Ch, int x, int y);
 
-// Listing 2-2's body for one pixel with IntersectRaySphere and Discriminant of
-// one formula; the choice repeats Listing 2-4 so that it agrees with TraceRay.
+// Listing 2-2's body for one pixel with IntersectRaySphere and Discriminant of one formula,
+// Listing 2-4's choice copied to keep each root's test, which TraceRay does not return.
 template <typename T, auto IntersectRaySphere, auto Discriminant>
 PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
     CheckProbeCoordinates(Cw, Ch, x, y);
     PixelProbe<T> p{};
-    p.Cx = x;
-    p.Cy = y;
-    p.Sx = ScreenX(Cw, x);
-    p.Sy = ScreenY(Ch, y);
+    std::tie(p.Cx, p.Cy, p.Sx, p.Sy) = std::tuple(x, y, ScreenX(Cw, x), ScreenY(Ch, y));
     p.O = Vec3<T>(0, 0, 0);
     p.V = CanvasToViewport<T>(x, y, Cw, Ch, scene);
     p.D = p.V - p.O;
@@ -70,13 +67,16 @@ PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
         s.quadratic = QuadraticCoefficients(p.O, p.D, sphere);
         s.discriminant = Discriminant(s.quadratic, p.D, sphere);
         std::tie(s.t1, s.t2) = IntersectRaySphere(p.O, p.D, sphere);
+        // Listing 2-4's tests, copied: "probe: the chosen sphere is TraceRay's" keeps them equal.
         s.t1_in_range = p.t_min <= s.t1 && s.t1 <= p.t_max;
         s.t2_in_range = p.t_min <= s.t2 && s.t2 <= p.t_max;
-        if (s.t1_in_range && s.t1 < p.closest_t) {
+        s.t1_closer = s.t1_in_range && s.t1 < p.closest_t;
+        if (s.t1_closer) {
             p.closest_t = s.t1;
             p.closest_sphere = static_cast<int>(i);
         }
-        if (s.t2_in_range && s.t2 < p.closest_t) {
+        s.t2_closer = s.t2_in_range && s.t2 < p.closest_t;
+        if (s.t2_closer) {
             p.closest_t = s.t2;
             p.closest_sphere = static_cast<int>(i);
         }
@@ -92,8 +92,9 @@ PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
 struct ProbeResult {
     int Cx = 0, Cy = 0;
     int sphere = -1; // index into scene.spheres; -1 for the background
-    long double t = std::numeric_limits<long double>::infinity(); // closest_t, exact
-                                                                  // but for --precision exact
+    // The variant's closest_t widened to long double, which rounds nothing; for --precision
+    // exact the true root rounded to the nearest long double; inf for the background.
+    long double t = std::numeric_limits<long double>::infinity();
     Color color;
 };
 

@@ -5,13 +5,13 @@
 
 namespace cgfs {
 
-// E9, E11: CO = O - C and the coefficients of a t^2 + b t + c = 0, computed
-// as Listing 2-5 computes them, for the probe, the tests and the variants.
+// E9, E11: CO = O - C and the coefficients of a t^2 + b t + c = 0, for the probe and the variants.
 template <typename T> struct RaySphereQuadratic {
     Vec3<T> CO;
     T a, b, c;
 };
 
+// Listing 2-5's r, CO, a, b, c, copied: "book in double: Listing 2-5 bit for bit" checks them.
 template <typename T>
 RaySphereQuadratic<T> QuadraticCoefficients(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
     const T r = T(sphere.radius);

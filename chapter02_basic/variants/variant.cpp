@@ -15,8 +15,8 @@ namespace cgfs {
 
 namespace {
 
-// docs/precision.md, "Ranges": scale(b*b) >= m^4 / 2^26 must be normal and
-// 24 M^4, the largest of b*b, 4ac and both discriminants, must stay finite.
+// docs/precision.md, "Ranges": scale(b*b) >= m^4 / 2^26 must be normal and 32 M^4 <= Omega:
+// 24 M^4 bounds b*b, 4ac and both discriminants, and 32 leaves room for rounding up.
 template <typename T> MagnitudeRange Derived() {
     const long double lambda = std::numeric_limits<T>::min();
     const long double omega = std::numeric_limits<T>::max();

@@ -29,7 +29,7 @@ std::string Name(const Variant& variant);
 std::optional<Precision> ParsePrecision(const std::string& text);
 std::optional<Quadratic> ParseQuadratic(const std::string& text);
 
-// Every variant, in the order the window cycles them and the study lists them.
+// Every variant, double/book first, in the accuracy study's order (the window has its own).
 const std::vector<Variant>& AllVariants();
 
 // The magnitudes a precision handles without overflow or underflow in the ray

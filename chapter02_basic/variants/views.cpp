@@ -1,0 +1,341 @@
+#include "views.h"
+
+#include "canvas_to_viewport.h"
+#include "exact_rational.h"
+#include "exact_render.h"
+#include "intersect_ray_sphere.h"
+#include "intersect_ray_sphere_stable.h"
+#include "probe.h"
+#include "quadratic_coefficients.h"
+#include "trace_ray.h"
+
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace cgfs {
+
+namespace {
+
+using namespace view_colors;
+
+enum class Region { none, behind, before_plane, in_scene };
+
+Region RegionOf(long double t) {
+    if (!(t < std::numeric_limits<long double>::infinity()))
+        return Region::none;
+    return t < 0 ? Region::behind : t < 1 ? Region::before_plane : Region::in_scene;
+}
+
+Color RegionColor(Region region, const Scene& scene) {
+    switch (region) {
+    case Region::behind:
+        return kBehind;
+    case Region::before_plane:
+        return kBeforePlane;
+    case Region::in_scene:
+        return kInScene;
+    case Region::none:
+        break;
+    }
+    return scene.background_color;
+}
+
+Color MeetsColor(int meets, bool tangent) {
+    return tangent ? kTangent : kMeets[std::min(meets, 3)];
+}
+
+// The same spheres, each colored with its index, so that TraceRay itself says
+// which sphere it chose: the background (white) is never an index below 2^24 - 1.
+Scene IndexedScene(const Scene& scene) {
+    Scene indexed = scene;
+    indexed.background_color = {255, 255, 255};
+    for (std::size_t i = 0; i < indexed.spheres.size(); ++i)
+        indexed.spheres[i].color = {static_cast<std::uint8_t>(i & 255),
+                                    static_cast<std::uint8_t>((i >> 8) & 255),
+                                    static_cast<std::uint8_t>((i >> 16) & 255)};
+    return indexed;
+}
+
+int IndexOf(Color c) {
+    if (c == Color{255, 255, 255})
+        return -1;
+    return c.r | (c.g << 8) | (c.b << 16);
+}
+
+// The depth view's two passes: the range of closest_t, then the grey of each pixel.
+template <typename ClosestT>
+void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, ClosestT closest_t) {
+    const int Cw = canvas.Cw(), Ch = canvas.Ch();
+    const double inf = std::numeric_limits<double>::infinity();
+    double t_near = inf, t_far = -inf;
+    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        if (const double t = closest_t(x, y); t < inf) {
+            t_near = std::min(t_near, t);
+            t_far = std::max(t_far, t);
+        }
+    });
+    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        const double t = closest_t(x, y);
+        canvas.PutPixel(x, y, t < inf ? DepthColor(t, t_near, t_far) : scene.background_color);
+    });
+    if (stats != nullptr) {
+        stats->t_near = t_near < inf ? t_near : 0;
+        stats->t_far = t_near < inf ? t_far : 0;
+    }
+}
+
+// Listings 2-3 to 2-5 in T with one formula (Intersect, and the probe's Discriminant).
+template <typename T, auto Intersect, auto Discriminant>
+void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats) {
+    const int Cw = canvas.Cw(), Ch = canvas.Ch();
+    const T inf = std::numeric_limits<T>::infinity();
+    const Vec3<T> O(0, 0, 0);
+    if (view == View::depth) {
+        const Scene indexed = IndexedScene(scene);
+        PaintDepth(scene, canvas, stats, [&](int x, int y) {
+            const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
+            const int chosen = IndexOf(TraceRay<T, Intersect>(O, D, T(1), inf, indexed));
+            if (chosen < 0)
+                return std::numeric_limits<double>::infinity();
+            // The root TraceRay kept: the chosen sphere's smallest in [t_min, t_max] (Listing 2-4).
+            const auto [t1, t2] = Intersect(O, D, scene.spheres[static_cast<std::size_t>(chosen)]);
+            T kept = inf;
+            for (const T t : {t1, t2})
+                if (T(1) <= t && t <= inf && t < kept)
+                    kept = t;
+            return static_cast<double>(kept);
+        });
+        return;
+    }
+    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
+        if (view == View::viewport) {
+            canvas.PutPixel(x, y, ViewportColor(double(D.x), double(D.y), scene));
+            return;
+        }
+        int meets = 0;
+        bool tangent = false;
+        long double smallest = std::numeric_limits<long double>::infinity();
+        for (const Sphere& sphere : scene.spheres) {
+            if (view == View::discriminant) {
+                const T disc = Discriminant(QuadraticCoefficients(O, D, sphere), D, sphere);
+                meets += disc > 0;
+                tangent = tangent || disc == 0;
+            } else {
+                const auto [t1, t2] = Intersect(O, D, sphere);
+                smallest = std::min(
+                    {smallest, static_cast<long double>(t1), static_cast<long double>(t2)});
+            }
+        }
+        canvas.PutPixel(x, y,
+                        view == View::discriminant ? MeetsColor(meets, tangent)
+                                                   : RegionColor(RegionOf(smallest), scene));
+    });
+}
+
+template <typename T>
+void RenderFloatView(Quadratic quadratic, View view, const Scene& scene, Canvas& canvas,
+                     ViewStats* stats) {
+    if (quadratic == Quadratic::stable)
+        RenderFloatView<T, IntersectRaySphereStable<T>, StableDiscriminant<T>>(view, scene, canvas,
+                                                                               stats);
+    else
+        RenderFloatView<T, IntersectRaySphere<T>, BookDiscriminant<T>>(view, scene, canvas, stats);
+}
+
+// E11 in rationals, for the ray D of one pixel: a t^2 - 2 beta t + c = 0 with
+// CO = -C, so beta = <C, D>; disc = beta^2 - a c has the sign of E13's.
+struct ExactQuadratic {
+    mpq_class a, beta, disc;
+};
+
+void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats) {
+    CheckExactScene(scene);
+    const int Cw = canvas.Cw(), Ch = canvas.Ch();
+    if (view == View::depth) {
+        const ExactScene exact(scene, Cw, Ch);
+        PaintDepth(scene, canvas, stats, [&](int x, int y) {
+            ExactRoot root;
+            if (exact.Trace(x, y, &root) < 0)
+                return std::numeric_limits<double>::infinity();
+            return static_cast<double>(RoundToLongDouble(root));
+        });
+        return;
+    }
+    if (view == View::viewport) {
+        // V_x / V_w = C_x / C_w exactly, so the ramp's rounding is done in integers.
+        const auto ramp = [](long c, long C) {
+            return static_cast<std::uint8_t>((255 * (2 * c + C) + C) / (2 * C));
+        };
+        ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+            canvas.PutPixel(x, y, {ramp(x, Cw), ramp(y, Ch), 128});
+        });
+        return;
+    }
+    struct ExactSphere {
+        mpq_class cx, cy, cz, c;
+    };
+    std::vector<ExactSphere> spheres;
+    for (const Sphere& s : scene.spheres) {
+        const mpq_class cx(s.center.x), cy(s.center.y), cz(s.center.z), r(s.radius);
+        spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r});
+    }
+    const mpq_class Vw_over_Cw = mpq_class(scene.Vw) / Cw, Vh_over_Ch = mpq_class(scene.Vh) / Ch,
+                    d(scene.d);
+    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
+        const mpq_class a = Dx * Dx + Dy * Dy + d * d;
+        int meets = 0;
+        bool tangent = false;
+        Region smallest = Region::none;
+        for (const ExactSphere& s : spheres) {
+            const mpq_class beta = s.cx * Dx + s.cy * Dy + s.cz * d;
+            const mpq_class disc = beta * beta - a * s.c;
+            const int sign = sgn(disc);
+            meets += sign > 0;
+            tangent = tangent || sign == 0;
+            if (sign < 0 || view != View::regions)
+                continue;
+            // The smaller root (beta - sqrt(disc)) / a against 0 and 1, a > 0.
+            const Region region = SignPlusSqrt(beta, -1, disc) < 0       ? Region::behind
+                                  : SignPlusSqrt(beta - a, -1, disc) < 0 ? Region::before_plane
+                                                                         : Region::in_scene;
+            smallest = smallest == Region::none ? region : std::min(smallest, region);
+        }
+        canvas.PutPixel(x, y,
+                        view == View::discriminant ? MeetsColor(meets, tangent)
+                                                   : RegionColor(smallest, scene));
+    });
+}
+
+void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats) {
+    Canvas exact(canvas.Cw(), canvas.Ch());
+    RenderExact(scene, exact);
+    long differing = 0;
+    if (variant.precision == Precision::exact) {
+        canvas = exact;
+    } else {
+        RenderVariant(variant, scene, canvas);
+    }
+    ForEachCanvasPixel(canvas.Cw(), canvas.Ch(), [&](int x, int y) {
+        const int Sx = ScreenX(canvas.Cw(), x), Sy = ScreenY(canvas.Ch(), y);
+        const bool wrong = !(canvas.At(Sx, Sy) == exact.At(Sx, Sy));
+        differing += wrong;
+        canvas.PutPixel(x, y, wrong ? kWrong : Faded(exact.At(Sx, Sy)));
+    });
+    if (stats != nullptr)
+        stats->differing_pixels = differing;
+}
+
+std::string Format(const char* format, double v) {
+    char s[64];
+    std::snprintf(s, sizeof s, format, v);
+    return s;
+}
+
+} // namespace
+
+std::string Name(View view) {
+    switch (view) {
+    case View::image:
+        return "image";
+    case View::viewport:
+        return "viewport";
+    case View::discriminant:
+        return "discriminant";
+    case View::depth:
+        return "depth";
+    case View::regions:
+        return "regions";
+    case View::error:
+        return "error";
+    }
+    return "";
+}
+
+const std::vector<View>& AllViews() {
+    static const std::vector<View> views = {View::image, View::viewport, View::discriminant,
+                                            View::depth, View::regions,  View::error};
+    return views;
+}
+
+std::optional<View> ParseView(const std::string& text) {
+    for (View view : AllViews())
+        if (Name(view) == text)
+            return view;
+    return std::nullopt;
+}
+
+View NextView(View view) {
+    const std::vector<View>& views = AllViews();
+    const auto at = std::find(views.begin(), views.end(), view);
+    return at + 1 == views.end() ? views.front() : *(at + 1);
+}
+
+Color ViewportColor(double Vx, double Vy, const Scene& scene) {
+    const auto ramp = [](double v, double extent) {
+        const double level = std::round(255 * (v / extent + 0.5));
+        return static_cast<std::uint8_t>(std::clamp(level, 0.0, 255.0));
+    };
+    return {ramp(Vx, scene.Vw), ramp(Vy, scene.Vh), 128};
+}
+
+Color DepthColor(double t, double t_near, double t_far) {
+    const double span = std::log(t_far) - std::log(t_near);
+    const double s = span > 0 ? (std::log(t) - std::log(t_near)) / span : 0;
+    const auto grey = static_cast<std::uint8_t>(std::lround(230 - 200 * std::clamp(s, 0.0, 1.0)));
+    return {grey, grey, grey};
+}
+
+Color Faded(Color exact) {
+    const auto fade = [](std::uint8_t c) { return static_cast<std::uint8_t>((c + 255) / 2); };
+    return {fade(exact.r), fade(exact.g), fade(exact.b)};
+}
+
+void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
+                ViewStats* stats) {
+    if (view == View::image)
+        return RenderVariant(variant, scene, canvas);
+    if (view == View::error)
+        return RenderErrorView(variant, scene, canvas, stats);
+    switch (variant.precision) {
+    case Precision::float_:
+        return RenderFloatView<float>(variant.quadratic, view, scene, canvas, stats);
+    case Precision::double_:
+        return RenderFloatView<double>(variant.quadratic, view, scene, canvas, stats);
+    case Precision::long_double:
+        return RenderFloatView<long double>(variant.quadratic, view, scene, canvas, stats);
+    case Precision::exact:
+        return RenderExactView(view, scene, canvas, stats);
+    }
+}
+
+std::string Legend(View view, const ViewStats& stats) {
+    switch (view) {
+    case View::image:
+        return "image: Listing 2-2's picture, TraceRay's color for every pixel";
+    case View::viewport:
+        return "viewport: V of each pixel (E1..E3); red = V_x from -Vw/2 to Vw/2, green = V_y "
+               "from -Vh/2 to Vh/2";
+    case View::discriminant:
+        return "discriminant (E13): how many spheres the ray's line meets, white 0, light blue "
+               "1, blue 2, navy 3+; orange: tangent (exactly 0)";
+    case View::depth:
+        return "depth: closest_t, light (t = " + Format("%.4g", stats.t_near) +
+               ") to dark (t = " + Format("%.4g", stats.t_far) +
+               "), logarithmic; background: no hit";
+    case View::regions:
+        return "regions (Table 2-1) of the smallest root: purple t < 0, orange 0 <= t < 1, green "
+               "t >= 1 (t = 1 included)";
+    case View::error:
+        return std::to_string(stats.differing_pixels) +
+               " pixels differ from the exact image (magenta); the rest faded";
+    }
+    return "";
+}
+
+} // namespace cgfs
