@@ -1,7 +1,7 @@
-// docs/chapter02.md, the equation-to-code map, cannot go stale: every cited
-// line range still starts at the code it names and ends where that code ends,
-// every label and listing has an entry, every cited test and file exists, and
-// the probe output it quotes is what the probe prints now.
+// docs/chapter02.md, the walk through the chapter, cannot go stale: every C++
+// block is, byte for byte, the source lines its link names; every label and
+// listing has an entry with the book's form, code and a test; every cited test,
+// file and picture exists; and the probe output it quotes is what --probe prints.
 
 #include "program/app.h"
 
@@ -44,62 +44,6 @@ std::optional<Lines> ReadSourceFile(const std::string& relative) {
     return SplitLines(s.str());
 }
 
-// A line's code without its // comment and without the insides of its literals.
-std::string CodeOf(const std::string& line) {
-    std::string code;
-    char quote = 0;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char ch = line[i];
-        if (quote) {
-            if (ch == '\\')
-                ++i;
-            else if (ch == quote)
-                quote = 0;
-            continue;
-        }
-        if (ch == '/' && i + 1 < line.size() && line[i + 1] == '/')
-            break;
-        if (ch == '"' || ch == '\'')
-            quote = ch;
-        code += ch;
-    }
-    const std::size_t end = code.find_last_not_of(" \t\r");
-    return end == std::string::npos ? "" : code.substr(0, end + 1);
-}
-
-bool Blank(const std::string& line) {
-    return line.find_first_not_of(" \t\r") == std::string::npos;
-}
-
-// The lines (1-based) where a citation starting at `first` may end: each one that
-// closes a statement or block at the starting depth, within the paragraph that
-// begins at `first` (up to a blank line or the enclosing block's closing brace).
-std::vector<int> ConstructEnds(const Lines& lines, int first) {
-    std::vector<int> ends;
-    int depth = 0;
-    for (int n = first; n <= static_cast<int>(lines.size()); ++n) {
-        const std::string& line = lines[static_cast<std::size_t>(n - 1)];
-        if (n > first && depth == 0 && Blank(line))
-            break;
-        const std::string code = CodeOf(line);
-        bool closes_enclosing = false;
-        for (char ch : code) {
-            depth += ch == '{' ? 1 : ch == '}' ? -1 : 0;
-            closes_enclosing = closes_enclosing || depth < 0;
-        }
-        if (closes_enclosing)
-            break;
-        if (depth == 0 && !code.empty() && (code.back() == ';' || code.back() == '}'))
-            ends.push_back(n);
-    }
-    return ends;
-}
-
-struct Heading {
-    int line; // 1-based in the doc
-    std::string text;
-};
-
 // The labels that must each have an entry: a heading that starts with the label.
 std::vector<std::string> RequiredLabels() {
     std::vector<std::string> labels;
@@ -112,18 +56,24 @@ std::vector<std::string> RequiredLabels() {
     return labels;
 }
 
+// "### E1: ..." is for E1, not for E10; a heading may name several labels, "E1, E2, E3: ...".
 bool HeadingIsFor(const std::string& heading, const std::string& label) {
-    if (heading.rfind(label, 0) != 0)
-        return false;
-    // "E1" is not "E10": the label ends where the heading's digits do.
-    return heading.size() == label.size() ||
-           !std::isdigit(static_cast<unsigned char>(heading[label.size()]));
+    for (std::size_t at = heading.find(label); at != std::string::npos;
+         at = heading.find(label, at + 1)) {
+        const std::size_t end = at + label.size();
+        const bool starts = at == 0 || heading[at - 1] == ' ' || heading[at - 1] == ',';
+        const bool ends =
+            end == heading.size() || !std::isdigit(static_cast<unsigned char>(heading[end]));
+        if (starts && ends)
+            return true;
+    }
+    return false;
 }
 
-// A Markdown link [text](target#fragment) on one line, and where it ends.
+// A Markdown link [text](target#fragment) on one line; images ![alt](...) too.
 struct Link {
     std::string text, target, fragment;
-    std::size_t end;
+    bool image;
 };
 
 std::vector<Link> LinksOf(const std::string& line) {
@@ -140,74 +90,103 @@ std::vector<Link> LinksOf(const std::string& line) {
         const std::string destination = line.substr(mid + 2, close - mid - 2);
         const std::size_t hash = destination.find('#');
         links.push_back({line.substr(open + 1, mid - open - 1), destination.substr(0, hash),
-                         hash == std::string::npos ? "" : destination.substr(hash), close + 1});
+                         hash == std::string::npos ? "" : destination.substr(hash),
+                         open > 0 && line[open - 1] == '!'});
         from = close + 1;
     }
 }
 
 // "#L12" or "#L12-L14" as (12, 12) or (12, 14); nothing for any other fragment.
 std::optional<std::pair<int, int>> LineRange(const std::string& fragment) {
-    auto number = [&](std::size_t& at) -> std::optional<int> {
-        if (at + 1 >= fragment.size() || fragment[at] != 'L' ||
-            !std::isdigit(static_cast<unsigned char>(fragment[at + 1])))
-            return std::nullopt;
-        int n = 0;
-        for (++at; at < fragment.size() && std::isdigit(static_cast<unsigned char>(fragment[at])) &&
-                   n < 1000000;
-             ++at)
-            n = n * 10 + (fragment[at] - '0');
-        return n;
-    };
-    std::size_t at = 1;
-    if (fragment.empty() || fragment[0] != '#')
-        return std::nullopt;
-    const std::optional<int> first = number(at);
-    if (!first)
-        return std::nullopt;
-    if (at == fragment.size())
-        return std::pair{*first, *first};
-    if (fragment[at] != '-')
-        return std::nullopt;
-    ++at;
-    const std::optional<int> last = number(at);
-    if (!last || at != fragment.size())
-        return std::nullopt;
-    return std::pair{*first, *last};
+    int first = 0, last = 0;
+    char extra = 0;
+    if (std::sscanf(fragment.c_str(), "#L%d-L%d%c", &first, &last, &extra) == 2 && first >= 1)
+        return std::pair{first, last};
+    if (std::sscanf(fragment.c_str(), "#L%d%c", &first, &extra) == 1 && first >= 1)
+        return std::pair{first, first};
+    return std::nullopt;
 }
 
-// The first `code span` after position `at`, when only spaces come before it.
-std::optional<std::string> CodeSpanAfter(const std::string& line, std::size_t at) {
-    at = line.find_first_not_of(' ', at);
-    if (at == std::string::npos || line[at] != '`')
-        return std::nullopt;
-    const std::size_t close = line.find('`', at + 1);
-    if (close == std::string::npos || close == at + 1)
-        return std::nullopt;
-    return line.substr(at + 1, close - at - 1);
+bool IsRepositoryLink(const Link& link) {
+    return !link.target.empty() && link.target.rfind("http", 0) != 0 &&
+           link.target.rfind("mailto:", 0) != 0;
 }
 
-// Every problem with the map `doc` (docs/chapter02.md's lines), one message each.
-std::vector<std::string> CheckMap(const Lines& doc, const ReadFn& read) {
+// Every problem with the walk `doc` (docs/chapter02.md's lines), one message each.
+std::vector<std::string> CheckWalk(const Lines& doc, const ReadFn& read) {
     std::vector<std::string> errors;
-    auto error = [&](int doc_line, const std::string& what) {
+    auto error = [&](std::size_t doc_line, const std::string& what) {
         errors.push_back("docs/chapter02.md:" + std::to_string(doc_line) + ": " + what);
     };
     const std::string test_open = "`TEST_CASE(\"", test_close = "\")`";
-
+    struct Heading {
+        std::size_t line;
+        std::string text;
+    };
     std::vector<Heading> headings;
-    // Per doc line: how many code and test citations it holds.
-    std::vector<int> code_at(doc.size() + 1, 0), tests_at(doc.size() + 1, 0);
+    // Per doc line (1-based): a checked C++ block starts here, a test is cited here.
+    std::vector<bool> code_at(doc.size() + 2, false), test_at(doc.size() + 2, false),
+        math_at(doc.size() + 2, false);
+    int pictures = 0;
+    std::optional<std::string> cited_range; // the last source range linked, for the next block
 
-    for (int n = 1; n <= static_cast<int>(doc.size()); ++n) {
-        const std::string& line = doc[static_cast<std::size_t>(n - 1)];
+    for (std::size_t n = 1; n <= doc.size(); ++n) {
+        const std::string& line = doc[n - 1];
+        for (char ch : line)
+            if ((static_cast<unsigned char>(ch) < 0x20 && ch != '\t') || ch == 0x7F)
+                error(n, "holds a control byte (" + std::to_string(static_cast<int>(ch)) + ")");
+        if (line.rfind("```", 0) == 0) {
+            const std::string kind = line.substr(3);
+            std::size_t end = n + 1;
+            while (end <= doc.size() && doc[end - 1].rfind("```", 0) != 0)
+                ++end;
+            if (end > doc.size()) {
+                error(n, "a ``` block that never closes");
+                break;
+            }
+            math_at[n] = kind == "text";
+            if (kind == "cpp") {
+                code_at[n] = true;
+                if (!cited_range) {
+                    error(n, "a ```cpp block without a link to the lines it quotes just before it");
+                } else {
+                    const std::size_t hash = cited_range->find('#');
+                    const std::string path = cited_range->substr(0, hash);
+                    const auto range = LineRange(cited_range->substr(hash));
+                    const std::optional<Lines> file = read(path);
+                    const Lines block(doc.begin() + static_cast<long>(n),
+                                      doc.begin() + static_cast<long>(end - 1));
+                    if (!file || !range || range->second > static_cast<int>(file->size()))
+                        error(n, *cited_range + " is not a range of lines of an existing file");
+                    else if (!std::equal(block.begin(), block.end(),
+                                         file->begin() + range->first - 1,
+                                         file->begin() + range->second))
+                        error(
+                            n, "the ```cpp block is not " + *cited_range +
+                                   " byte for byte; those lines now read:\n" + [&] {
+                                       std::string s;
+                                       for (int k = range->first; k <= range->second; ++k)
+                                           s += (*file)[static_cast<std::size_t>(k - 1)] + "\n";
+                                       return s;
+                                   }());
+                }
+            }
+            cited_range.reset();
+            n = end;
+            continue;
+        }
+        if (line.rfind("    ", 0) == 0 && !line.empty() &&
+            line.find_first_not_of(' ') != std::string::npos && n > 1 && doc[n - 2].empty())
+            error(n, "an indented code block; write a fenced ```cpp or ```text block");
         const std::size_t hashes = line.find_first_not_of('#');
         if (hashes >= 1 && hashes <= 6 && hashes != std::string::npos && line[hashes] == ' ')
             headings.push_back({n, line.substr(hashes + 1)});
-
+        math_at[n] = line.find('$') != std::string::npos;
+        if (!line.empty() && line.find_first_not_of(' ') != std::string::npos)
+            cited_range.reset();
         for (const Link& link : LinksOf(line)) {
-            if (link.target.empty() || link.target.rfind("http", 0) == 0 ||
-                link.target.rfind("mailto:", 0) == 0)
-                continue; // within this page, or outside the repository
+            if (!IsRepositoryLink(link))
+                continue;
             const std::string path =
                 (fs::path("docs") / link.target).lexically_normal().generic_string();
             const std::optional<Lines> file = read(path);
@@ -215,64 +194,33 @@ std::vector<std::string> CheckMap(const Lines& doc, const ReadFn& read) {
                 error(n, "links to " + path + ", which does not exist");
                 continue;
             }
-            const std::optional<std::pair<int, int>> lines = LineRange(link.fragment);
-            if (!lines)
-                continue; // a whole file
-            const auto [first, last] = *lines;
-            const std::string range = path + link.fragment;
-
+            pictures += link.image;
+            const auto range = LineRange(link.fragment);
+            if (!range)
+                continue;
+            if (range->second < range->first || range->second > static_cast<int>(file->size())) {
+                error(n, path + link.fragment + " is not a range of lines of " + path);
+                continue;
+            }
             if (link.text.size() > test_open.size() + test_close.size() &&
-                link.text.rfind(test_open, 0) == 0 &&
-                link.text.compare(link.text.size() - test_close.size(), test_close.size(),
-                                  test_close) == 0) {
-                ++tests_at[static_cast<std::size_t>(n)];
+                link.text.rfind(test_open, 0) == 0) {
+                test_at[n] = true;
                 const std::string wanted = link.text.substr(1, link.text.size() - 2);
-                if (first != last || first < 1 || first > static_cast<int>(file->size()) ||
-                    (*file)[static_cast<std::size_t>(first - 1)].find(wanted) ==
-                        std::string::npos) {
+                if ((*file)[static_cast<std::size_t>(range->first - 1)].find(wanted) ==
+                    std::string::npos) {
                     std::string where = "no such test in " + path;
                     for (std::size_t k = 0; k < file->size(); ++k)
                         if ((*file)[k].find(wanted) != std::string::npos)
                             where = "it is at " + path + "#L" + std::to_string(k + 1);
-                    error(n, "cites " + wanted + " at " + range + ", but " + where);
+                    error(n, "cites " + wanted + " at " + path + link.fragment + ", but " + where);
                 }
                 continue;
             }
-
-            ++code_at[static_cast<std::size_t>(n)];
-            if (link.text != range)
-                error(n, "link text '" + link.text + "' does not name its target " + range);
-            const std::optional<std::string> anchor = CodeSpanAfter(line, link.end);
-            if (!anchor) {
-                error(n,
-                      range + " names no symbol or marker: write it in `backticks` after the link");
-                continue;
-            }
-            if (first < 1 || last < first || last > static_cast<int>(file->size())) {
-                error(n, range + " is not a range of lines of " + path);
-                continue;
-            }
-            if ((*file)[static_cast<std::size_t>(first - 1)].find(*anchor) == std::string::npos) {
-                std::string where = "it is on no line of " + path;
-                for (std::size_t k = 0; k < file->size(); ++k)
-                    if ((*file)[k].find(*anchor) != std::string::npos) {
-                        where = "it is now on line " + std::to_string(k + 1);
-                        break;
-                    }
-                error(n, range + " does not start at `" + *anchor + "`: " + where);
-                continue;
-            }
-            const std::vector<int> ends = ConstructEnds(*file, first);
-            if (std::find(ends.begin(), ends.end(), last) == ends.end()) {
-                std::string valid;
-                for (int e : ends)
-                    valid += (valid.empty() ? "" : ", ") + std::to_string(e);
-                error(n, range + " (`" + *anchor +
-                             "`) does not end where its code ends; it may end at line " +
-                             (valid.empty() ? std::string("none") : valid));
-            }
+            cited_range = path + link.fragment; // for a ```cpp block that follows
         }
     }
+    if (pictures < 5)
+        error(1, "shows " + std::to_string(pictures) + " pictures; the walk shows at least 5");
 
     for (const std::string& label : RequiredLabels()) {
         std::vector<std::size_t> found;
@@ -284,21 +232,24 @@ std::vector<std::string> CheckMap(const Lines& doc, const ReadFn& read) {
                   found.empty() ? "no entry for " + label : "more than one entry for " + label);
             continue;
         }
-        const std::size_t h = found[0];
-        const int begin = headings[h].line;
-        const int end =
-            h + 1 < headings.size() ? headings[h + 1].line : static_cast<int>(doc.size()) + 1;
-        int code = 0, tests = 0;
-        bool math = false;
-        for (int n = begin; n < end; ++n) {
-            code += code_at[static_cast<std::size_t>(n)];
-            tests += tests_at[static_cast<std::size_t>(n)];
-            math = math || doc[static_cast<std::size_t>(n - 1)].find('$') != std::string::npos ||
-                   doc[static_cast<std::size_t>(n - 1)].rfind("```", 0) == 0;
+        const std::size_t begin = headings[found[0]].line;
+        // The entry runs to the next heading of the same or a higher level.
+        const std::size_t level = doc[begin - 1].find(' ');
+        std::size_t end = doc.size() + 1;
+        for (std::size_t h = found[0] + 1; h < headings.size(); ++h)
+            if (doc[headings[h].line - 1].find(' ') <= level) {
+                end = headings[h].line;
+                break;
+            }
+        bool code = false, test = false, math = false;
+        for (std::size_t n = begin; n < end; ++n) {
+            code = code || code_at[n];
+            test = test || test_at[n];
+            math = math || math_at[n];
         }
-        if (code == 0)
-            error(begin, label + " cites no code");
-        if (tests == 0)
+        if (!code)
+            error(begin, label + " shows no C++ block");
+        if (!test)
             error(begin, label + " cites no test");
         if (!math)
             error(begin, label + " does not show the book's form");
@@ -329,32 +280,32 @@ const char* const kListing = R"(#pragma once
 template <typename T>
 T Sum(T a, T b) {
     T s = a + b;
-
     return s;
 }
-
-int Twice(int x) { return 2 * x; }
 )";
 
 const char* const kTests = R"(TEST_CASE("Sum") {
 }
 )";
 
-// A complete map over kListing: every label, each with math, code and a test.
-std::string GoodMap() {
-    std::string doc = "# A map\n\n";
+// A complete walk over kListing: every label with math, a quoted block and a test.
+std::string GoodWalk() {
+    std::string doc = "# A walk\n\n";
+    for (int p = 0; p < 5; ++p)
+        doc += "![a picture](images/p.png)\n\n";
     for (const std::string& label : RequiredLabels())
         doc += "### " + label +
                ": something\n\n$x$\n\n"
-               "[src/sum.h#L3-L9](../src/sum.h#L3-L9) `// Listing 9-9`, "
-               "[src/sum.h#L11](../src/sum.h#L11) `Twice`, "
-               "[`TEST_CASE(\"Sum\")`](../tests/test_sum.cpp#L1)\n\n";
+               "[src/sum.h, lines 5 to 8](../src/sum.h#L5-L8):\n\n"
+               "```cpp\nT Sum(T a, T b) {\n    T s = a + b;\n    return s;\n}\n```\n\n"
+               "Test: [`TEST_CASE(\"Sum\")`](../tests/test_sum.cpp#L1)\n\n";
     return doc;
 }
 
 std::vector<std::string> Check(const std::string& doc, const std::string& listing = kListing) {
-    return CheckMap(SplitLines(doc),
-                    Files({{"src/sum.h", listing}, {"tests/test_sum.cpp", kTests}}));
+    return CheckWalk(SplitLines(doc), Files({{"src/sum.h", listing},
+                                             {"tests/test_sum.cpp", kTests},
+                                             {"docs/images/p.png", "png"}}));
 }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
@@ -363,69 +314,69 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
     return s.replace(at, from.size(), to);
 }
 
+bool Says(const std::vector<std::string>& errors, const std::string& what) {
+    return Joined(errors).find(what) != std::string::npos;
+}
+
 } // namespace
 
 TEST_CASE("docs map: the checker finds each kind of staleness") {
-    REQUIRE(Check(GoodMap()).empty());
-    SUBCASE("code moved down by one line") {
-        const auto errors =
-            Check(GoodMap(), Replace(kListing, "#pragma once\n", "#pragma once\n\n"));
-        REQUIRE(!errors.empty());
-        CHECK(Joined(errors).find(
-                  "src/sum.h#L3-L9 does not start at `// Listing 9-9`: it is now on line 4") !=
-              std::string::npos);
+    REQUIRE(Joined(Check(GoodWalk())) == "");
+    SUBCASE("the quoted code changed in the source, by a byte or a comment") {
+        CHECK(Says(Check(GoodWalk(), Replace(kListing, "a + b", "b + a")),
+                   "the ```cpp block is not src/sum.h#L5-L8 byte for byte"));
+        CHECK(Says(Check(GoodWalk(), Replace(kListing, "    return s;", "    return s; // why")),
+                   "byte for byte"));
+        CHECK(Says(Check(GoodWalk(), Replace(kListing, "#pragma once\n", "#pragma once\n\n")),
+                   "byte for byte"));
     }
-    SUBCASE("a range that stops inside the body, or runs past it") {
-        for (const char* range : {"L3-L6", "L3-L11"}) {
-            const std::string doc =
-                Replace(GoodMap(), "[src/sum.h#L3-L9](../src/sum.h#L3-L9)",
-                        std::string("[src/sum.h#") + range + "](../src/sum.h#" + range + ")");
-            const auto errors = Check(doc);
-            CHECK(Joined(errors).find("does not end where its code ends; it may end at line 9") !=
-                  std::string::npos);
-        }
+    SUBCASE("a block without its link, or a link past the file's end") {
+        CHECK(Says(
+            Check(Replace(GoodWalk(), "[src/sum.h, lines 5 to 8](../src/sum.h#L5-L8):\n\n", "")),
+            "a ```cpp block without a link"));
+        CHECK(Says(Check(Replace(GoodWalk(), "#L5-L8)", "#L5-L80)")), "is not a range of lines"));
     }
-    SUBCASE("a body that grew by a line") {
-        const auto errors = Check(
-            GoodMap(), Replace(kListing, "    T s = a + b;\n", "    T s = a + b;\n    s += 0;\n"));
-        CHECK(Joined(errors).find("it may end at line 10") != std::string::npos);
+    SUBCASE("a label without an entry, or with one that shows no code") {
+        CHECK(Says(Check(Replace(GoodWalk(), "### E7: something", "### E77: something")),
+                   "no entry for E7"));
+        const std::string bare = GoodWalk() + "### Listing 2-5 again\n";
+        CHECK(Says(Check(Replace(bare, "### Listing 2-5:", "### Listing 2-55:")),
+                   "Listing 2-5 shows no C++ block"));
     }
-    SUBCASE("a citation without its symbol, or with a link text that lies") {
-        CHECK(Joined(Check(Replace(GoodMap(), " `Twice`", ""))).find("names no symbol or marker") !=
-              std::string::npos);
-        CHECK(Joined(Check(Replace(GoodMap(), "[src/sum.h#L11]", "[src/sum.h#L12]")))
-                  .find("does not name its target src/sum.h#L11") != std::string::npos);
+    SUBCASE("a test, a file or a picture that does not exist") {
+        CHECK(Says(Check(Replace(GoodWalk(), "TEST_CASE(\"Sum\")", "TEST_CASE(\"Product\")")),
+                   "no such test in tests/test_sum.cpp"));
+        CHECK(Says(Check(GoodWalk() + "See [the study](accuracy-gone.md).\n"),
+                   "links to docs/accuracy-gone.md, which does not exist"));
+        CHECK(Says(Check(Replace(GoodWalk(), "(images/p.png)", "(images/q.png)")),
+                   "links to docs/images/q.png, which does not exist"));
+        CHECK(Says(Check(Replace(GoodWalk(), "![a picture](images/p.png)\n\n", "")),
+                   "shows 4 pictures"));
     }
-    SUBCASE("a label without an entry, or with one that cites nothing") {
-        CHECK(Joined(Check(Replace(GoodMap(), "### E7: something", "### E77: something")))
-                  .find("no entry for E7") != std::string::npos);
-        CHECK(Joined(Check(Replace(GoodMap(), "### Table 2-1: something", "### Table 2-2")))
-                  .find("no entry for Table 2-1") != std::string::npos);
-        const std::string bare = GoodMap() + "### Listing 2-5 again\n";
-        CHECK(Joined(Check(Replace(bare, "### Listing 2-5:", "### Listing 2-55:")))
-                  .find("Listing 2-5 cites no code") != std::string::npos);
-    }
-    SUBCASE("a test or a file that does not exist") {
-        CHECK(Joined(Check(Replace(GoodMap(), "TEST_CASE(\"Sum\")", "TEST_CASE(\"Product\")")))
-                  .find("no such test in tests/test_sum.cpp") != std::string::npos);
-        const std::string doc = Replace(GoodMap(), "(../src/sum.h#L11)", "(../src/gone.h#L11)");
-        CHECK(Joined(Check(Replace(doc, "[src/sum.h#L11]", "[src/gone.h#L11]")))
-                  .find("links to src/gone.h, which does not exist") != std::string::npos);
-        CHECK(Joined(Check(GoodMap() + "See [the study](accuracy-gone.md).\n"))
-                  .find("links to docs/accuracy-gone.md, which does not exist") !=
-              std::string::npos);
+    SUBCASE("a control byte, an indented code block") {
+        CHECK(Says(Check(GoodWalk() + "the \v"
+                                      "ec{CO}\n"),
+                   "holds a control byte (11)"));
+        CHECK(Says(Check(GoodWalk() + "\n    int x = 1;\n"), "an indented code block"));
     }
 }
 
 TEST_CASE("docs map: docs/chapter02.md is current") {
     const std::optional<Lines> doc = ReadSourceFile("docs/chapter02.md");
     REQUIRE_MESSAGE(doc, "docs/chapter02.md is missing");
-    const std::vector<std::string> errors = CheckMap(*doc, ReadSourceFile);
+    const std::vector<std::string> errors = CheckWalk(*doc, ReadSourceFile);
     CHECK_MESSAGE(errors.empty(), Joined(errors));
+    // It opens with the book's own chapter online.
+    std::string opening;
+    for (std::size_t n = 0; n < std::min<std::size_t>(doc->size(), 8); ++n)
+        opening += (*doc)[n];
+    CHECK(opening.find("https://gabrielgambetta.com/computer-graphics-from-scratch/"
+                       "02-basic-raytracing.html") != std::string::npos);
 }
 
 TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe prints") {
-    // Each "<!-- chapter02_basic ARGS -->" line is followed by a ``` block of its output.
+    // Each "<!-- chapter02_basic ARGS -->" line is followed by a ``` block of its output;
+    // "<!-- chapter02_basic ARGS | lines A-B -->" quotes lines A to B of it.
     const std::optional<Lines> doc = ReadSourceFile("docs/chapter02.md");
     REQUIRE(doc);
     const std::string open = "<!-- chapter02_basic ", close = " -->";
@@ -436,8 +387,12 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
             line.compare(line.size() - close.size(), close.size(), close) != 0)
             continue;
         ++quoted;
-        const std::string command =
-            line.substr(open.size(), line.size() - open.size() - close.size());
+        std::string command = line.substr(open.size(), line.size() - open.size() - close.size());
+        int first = 1, last = 1 << 30;
+        if (const std::size_t bar = command.find(" | lines "); bar != std::string::npos) {
+            std::sscanf(command.c_str() + bar, " | lines %d-%d", &first, &last);
+            command.resize(bar);
+        }
         std::vector<std::string> args;
         std::istringstream words(command);
         for (std::string w; words >> w;)
@@ -452,11 +407,14 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
         const int status = cgfs::RunChapter02(
             args, out, err, [](const cgfs::Scene&, const cgfs::Options&) { return 99; });
         CHECK_MESSAGE(status == 0, command << ": " << err.str());
-        CHECK_MESSAGE(out.str() == quoted_text, "docs/chapter02.md:" << n + 1
-                                                                     << ": chapter02_basic "
-                                                                     << command << " now prints\n"
-                                                                     << out.str());
+        const Lines printed = SplitLines(out.str());
+        std::string wanted;
+        for (int i = first; i <= last && i <= static_cast<int>(printed.size()); ++i)
+            wanted += printed[static_cast<std::size_t>(i - 1)] + "\n";
+        CHECK_MESSAGE(quoted_text == wanted, "docs/chapter02.md:" << n + 1 << ": chapter02_basic "
+                                                                  << command << " now prints\n"
+                                                                  << wanted);
         n = k;
     }
-    CHECK(quoted >= 1);
+    CHECK(quoted >= 5);
 }

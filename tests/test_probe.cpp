@@ -538,3 +538,34 @@ TEST_CASE("probe: exact V, a, b, c equal double's where double is exact") {
         }
     });
 }
+
+TEST_CASE("probe: each root's region of Table 2-1") {
+    const std::string behind = "t < 0: behind the camera",
+                      before = "0 <= t < 1: between the camera and the plane",
+                      beyond = "t >= 1: on or beyond the projection plane";
+    const Scene scenes[] = {
+        LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/behind.scene"),
+        LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/crossing.scene")};
+    for (const Variant& variant : AllVariants()) {
+        CAPTURE(Name(variant));
+        // behind.scene, the middle pixel: the red sphere's roots -1 and -5, the green's 5 and 7.
+        auto v = Parse(ProbeText(scenes[0], 600, 600, 0, 0, variant));
+        CHECK(v["sphere 0: t1 in Table 2-1"] == behind);
+        CHECK(v["sphere 0: t2 in Table 2-1"] == behind);
+        CHECK(v["sphere 1: t1 in Table 2-1"] == beyond);
+        CHECK(v["sphere 1: t2 in Table 2-1"] == beyond);
+        // crossing.scene through the blue sphere at z = 0.6, before the plane z = 1.
+        v = Parse(ProbeText(scenes[1], 600, 600, 0, 77, variant));
+        CHECK(v["sphere 4: t1 in Table 2-1"] == before);
+        CHECK(v["sphere 4: t2 in Table 2-1"] == before);
+        // A miss has no region.
+        if (variant.precision != Precision::exact)
+            CHECK(v["sphere 3: t1 in Table 2-1"] == "none: the line misses");
+    }
+    // t = 1 exactly is on the plane: a sphere of center (0, 0, 2) and radius 1 seen head on.
+    Scene touching;
+    touching.spheres = {{{0, 0, 2}, 1, {1, 2, 3}}};
+    for (const Variant& variant : AllVariants())
+        CHECK(Parse(ProbeText(touching, 5, 5, 0, 0, variant))["sphere 0: t2 in Table 2-1"] ==
+              beyond);
+}

@@ -60,6 +60,22 @@ std::string InRange(bool in_range, bool closer, bool infinite) {
     return infinite ? "yes, but inf is never < closest_t: no hit" : "yes, but not < closest_t";
 }
 
+// Table 2-1's region of a root, from the signs of t and of t - 1; t = 1 is in
+// front of the plane, as this code's inclusive t_min takes it.
+std::string TableRegion(int sign_t, int sign_t_minus_1) {
+    if (sign_t < 0)
+        return "t < 0: behind the camera";
+    if (sign_t_minus_1 < 0)
+        return "0 <= t < 1: between the camera and the plane";
+    return "t >= 1: on or beyond the projection plane";
+}
+
+template <typename T> std::string TableRegion(T t) {
+    if (!(t < std::numeric_limits<T>::infinity()))
+        return "none: the line misses";
+    return TableRegion(t < 0 ? -1 : 1, t < 1 ? -1 : 1);
+}
+
 constexpr std::size_t kNameWidth = 36;
 
 // One named value a line, the values in one column.
@@ -128,8 +144,10 @@ void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, cons
         Line(out, "  c = <CO, CO> - r^2", Num(s.quadratic.c));
         Line(out, discriminant_name, Num(s.discriminant));
         Line(out, "  t1", Num(s.t1));
+        Line(out, "  t1 in Table 2-1", TableRegion(s.t1));
         Line(out, "  t1 in [t_min, t_max]", InRange(s.t1_in_range, s.t1_closer, std::isinf(s.t1)));
         Line(out, "  t2", Num(s.t2));
+        Line(out, "  t2 in Table 2-1", TableRegion(s.t2));
         Line(out, "  t2 in [t_min, t_max]", InRange(s.t2_in_range, s.t2_closer, std::isinf(s.t2)));
     }
     Line(out, "closest_sphere",
@@ -243,6 +261,9 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
             Line(out, t + ", rounded",
                  Num(in_range ? RoundToLongDouble(root)
                               : ApproximateRoot(a, b, c, discriminant, s > 0)));
+            // t = (beta + s sqrt(disc/4)) / a with a > 0: the signs of t and t - 1, exactly.
+            Line(out, t + " in Table 2-1",
+                 TableRegion(SignPlusSqrt(beta, s, quarter), SignPlusSqrt(beta - a, s, quarter)));
             Line(out, t + " in [t_min, t_max]", InRange(in_range, closer, false));
         }
     }
