@@ -248,7 +248,7 @@ SceneResult Measure(const StudyScene& study, int reps) {
 // |b^2 - 4ac| / (b^2 + |4ac|); 0 is an exact tie.
 struct NearestTie {
     double gap = 1;
-    std::string what; // "sphere 2 at t = 1", "sphere 1 tangent"
+    std::string what; // "sphere 2 at $t = 1$", "sphere 1 tangent"
 };
 
 NearestTie Nearest(const Scene& scene, int Cw, int Ch, int x, int y) {
@@ -266,7 +266,7 @@ NearestTie Nearest(const Scene& scene, int Cw, int Ch, int x, int y) {
         const double at_t_min = mpq_class(abs(a + b + c) / (abs(a) + abs(b) + abs(c))).get_d();
         const double touch = mpq_class(abs(b * b - 4 * a * c) / (b * b + abs(4 * a * c))).get_d();
         if (at_t_min < nearest.gap)
-            nearest = {at_t_min, sphere + " at t = 1"};
+            nearest = {at_t_min, sphere + " at $t = 1$"};
         if (touch < nearest.gap)
             nearest = {touch, sphere + " tangent"};
     }
@@ -467,12 +467,14 @@ std::string Join(const std::vector<std::string>& items) {
 struct Summary {
     Variant variant;
     double cost = 0, cost_figure = 0, worst_cost = 0; // time / double/book
+    std::string worst_cost_scene;                     // where worst_cost was measured
     long worst = 0;                                   // most pixels wrong on one scene
+    std::string worst_scene;                          // that scene, when worst > 0
     std::vector<std::string> wrong_on, refuses;
 };
 
 Summary Summarize(const Variant& v, const std::vector<SceneResult>& results) {
-    Summary s{v, 0, 0, 0, 0, {}, {}};
+    Summary s{v, 0, 0, 0, "", 0, "", {}, {}};
     std::vector<double> ratios;
     for (const SceneResult& r : results) {
         const Measurement& m = r.Of(v);
@@ -482,12 +484,18 @@ Summary Summarize(const Variant& v, const std::vector<SceneResult>& results) {
         }
         const double ratio = m.median_ms / r.Of(kBookDouble).median_ms;
         ratios.push_back(ratio);
-        s.worst_cost = std::max(s.worst_cost, ratio);
+        if (s.worst_cost_scene.empty() || ratio > s.worst_cost) {
+            s.worst_cost = ratio;
+            s.worst_cost_scene = r.scene.name;
+        }
         if (r.scene.name == "figure_2_10")
             s.cost_figure = ratio;
         if (m.differing > 0)
             s.wrong_on.push_back(r.scene.name + " (" + std::to_string(m.differing) + ")");
-        s.worst = std::max(s.worst, m.differing);
+        if (m.differing > s.worst) {
+            s.worst = m.differing;
+            s.worst_scene = r.scene.name;
+        }
     }
     s.cost = GeometricMean(ratios);
     return s;
@@ -502,6 +510,104 @@ std::string Times(double ratio) {
     return Format("%.2fx", ratio);
 }
 
+std::string Plural(long n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// Which of double/stable and exact costs more, as the page prints the two ratios:
+// "exact", "double/stable", or "" when they print alike.
+std::string Dearer(double stable, double exact) {
+    if (Times(stable) == Times(exact))
+        return "";
+    return exact > stable ? "exact" : "double/stable";
+}
+
+// Scene by scene, which of double/stable and exact is the dearer.
+struct CostComparison {
+    std::vector<std::string> exact_dearer, stable_dearer, alike; // scene names
+};
+
+CostComparison CompareCosts(const std::vector<SceneResult>& results) {
+    CostComparison c;
+    for (const SceneResult& r : results) {
+        const double base = r.Of(kBookDouble).median_ms;
+        const std::string dearer =
+            Dearer(r.Of(kStableDouble).median_ms / base, r.Of(kExact).median_ms / base);
+        (dearer == "exact"           ? c.exact_dearer
+         : dearer == "double/stable" ? c.stable_dearer
+                                     : c.alike)
+            .push_back(r.scene.name);
+    }
+    return c;
+}
+
+// "exact is the dearer on A and B (2 of 10 scenes), double/stable on the other 8": the
+// per-scene comparison in words.
+std::string DearerSentence(const CostComparison& c, std::size_t scenes) {
+    std::ostringstream s;
+    s << "exact is the dearer of the two on ";
+    if (c.exact_dearer.empty())
+        s << "none of the " << scenes << " scenes";
+    else
+        s << Join(c.exact_dearer) << " (" << c.exact_dearer.size() << " of " << scenes
+          << " scenes)";
+    s << ", double/stable on ";
+    if (c.stable_dearer.empty())
+        s << "none";
+    else if (c.alike.empty() && c.exact_dearer.empty())
+        s << "all of them";
+    else if (c.alike.empty())
+        s << (c.stable_dearer.size() == 1 ? "the other one, " + Join(c.stable_dearer)
+                                          : "the other " + std::to_string(c.stable_dearer.size()));
+    else
+        s << Join(c.stable_dearer);
+    if (!c.alike.empty())
+        s << "; the two print alike on " << Join(c.alike);
+    return s.str();
+}
+
+// What a better image than the book's costs, scene by scene: double/stable and exact
+// against double/book.
+void PriceOfBetterImages(std::ostream& md, const std::vector<SceneResult>& results) {
+    const Summary stable = Summarize(kStableDouble, results);
+    const Summary exact = Summarize(kExact, results);
+    md << "## What a better image costs\n\n"
+          "double/book, the book's own arithmetic, is the baseline. double/stable removes the "
+          "two cancellations of Listing 2-5, and exact makes every decision as real numbers "
+          "would; which pixels either gets wrong is in the next table. What either costs "
+          "is its time per frame divided by double/book's on the same scene (the tables' "
+          "medians):\n\n"
+          "| scene | double/stable | exact | the dearer |\n|---|---:|---:|---|\n";
+    for (const SceneResult& r : results) {
+        const double base = r.Of(kBookDouble).median_ms;
+        const double s = r.Of(kStableDouble).median_ms / base, e = r.Of(kExact).median_ms / base;
+        const std::string dearer = Dearer(s, e);
+        md << "| " << r.scene.name << " | " << Times(s) << " | " << Times(e) << " | "
+           << (dearer.empty() ? "alike" : dearer) << " |\n";
+    }
+    const std::string mean = Dearer(stable.cost, exact.cost);
+    const std::string worst = Dearer(stable.worst_cost, exact.worst_cost);
+    md << "| geometric mean | " << Times(stable.cost) << " | " << Times(exact.cost) << " | "
+       << (mean.empty() ? "alike" : mean) << " |\n"
+       << "| worst | " << Times(stable.worst_cost) << " (" << stable.worst_cost_scene << ") | "
+       << Times(exact.worst_cost) << " (" << exact.worst_cost_scene << ") | "
+       << (worst.empty() ? "alike" : worst) << " |\n\n";
+    const CostComparison c = CompareCosts(results);
+    std::string sentence = DearerSentence(c, results.size());
+    sentence[0] = 'E';
+    md << sentence << ". The geometric mean over the " << results.size() << " scenes is "
+       << Times(stable.cost) << " for double/stable and " << Times(exact.cost)
+       << " for exact; the worst scene costs " << Times(stable.worst_cost) << " ("
+       << stable.worst_cost_scene << ") and " << Times(exact.worst_cost) << " ("
+       << exact.worst_cost_scene << ")";
+    if (!c.exact_dearer.empty() && !c.stable_dearer.empty())
+        md << ": neither is the cheaper on every scene, and a mean hides which one costs less "
+              "on a given scene";
+    md << ". The timings are medians on a machine shared with other "
+          "work, so a difference of a few hundredths between two ratios may reverse from one "
+          "run to the next; the tests check this page's pixel counts, not its timings.\n\n";
+}
+
 // What each variant costs, where it breaks, which to use when: sentences from the numbers.
 void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
     std::map<std::string, Summary> by;
@@ -510,10 +616,15 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
     const Summary& book = by.at("double/book");
     const Summary& stable = by.at("double/stable");
     const Summary& exact = by.at("exact");
-    std::uint64_t settled = 0, pixels = 0;
+    std::uint64_t settled = 0, pixels = 0, most_settled = 0;
+    std::string most_settled_scene;
     for (const SceneResult& r : results) {
         settled += r.exact_stats.pixels_settled_exactly;
         pixels += r.exact_stats.pixels;
+        if (r.exact_stats.pixels_settled_exactly > most_settled) {
+            most_settled = r.exact_stats.pixels_settled_exactly;
+            most_settled_scene = r.scene.name;
+        }
     }
 
     md << "## Conclusions\n\nDrawn from the tables above (generated with them). The timings "
@@ -547,17 +658,23 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
                ? "equals the exact image"
                : "differs from the exact image")
        << ". Keep it for scenes like the book's. It breaks "
-          "where the subtraction b*b - 4*a*c or -b + sqrt(disc) cancels (each scene's header "
-          "says why): worst "
-       << book.worst << " pixels on one scene.\n";
-    md << "- **double/stable** costs " << Times(stable.cost) << " of double/book ("
-       << Times(stable.cost_figure) << " on Figure 2-10) and is wrong on at most " << stable.worst
-       << (stable.worst == 1 ? " pixel" : " pixels") << " of any scene here, against double/book's "
+          "where the subtraction $b^2 - 4ac$ or $-b + \\sqrt{\\mathrm{disc}}$ cancels (each "
+          "scene's header says why)";
+    if (book.worst > 0)
+        md << ": worst " << Plural(book.worst, "pixel", "pixels") << ", on " << book.worst_scene;
+    md << ".\n";
+    md << "- **double/stable** costs " << Times(stable.cost) << " of double/book (geometric mean; "
+       << Times(stable.cost_figure) << " on Figure 2-10, " << Times(stable.worst_cost)
+       << " at worst, on " << stable.worst_cost_scene << ") and is wrong on at most "
+       << Plural(stable.worst, "pixel", "pixels") << " of any scene here, against double/book's "
        << book.worst << ". ";
+    // The wrong pixels that SceneSection lists: those of scenes with at most kWrongListed.
     long exact_ties = 0, near_ties = 0, listed = 0, total = 0;
     for (const SceneResult& r : results) {
         const Measurement& m = r.Of(kStableDouble);
         total += m.differing;
+        if (std::size_t(m.differing) > kWrongListed)
+            continue;
         for (const auto& [x, y] : m.wrong) {
             const NearestTie tie = Nearest(r.scene.scene, r.scene.size, r.scene.size, x, y);
             listed++;
@@ -565,29 +682,53 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
             near_ties += tie.gap > 0 && tie.gap < kNearTie;
         }
     }
-    const bool all_ties = total > 0 && listed == total && exact_ties + near_ties == total;
-    if (total == 0)
+    const long neither = listed - exact_ties - near_ties;
+    if (total == 0) {
         md << "It gets every pixel of every scene right.\n";
-    else
-        md << "Of its wrong pixels, listed under their scenes, " << exact_ties
-           << (exact_ties == 1 ? " is an exact tie" : " are exact ties")
-           << " of TraceRay's rules (a sphere met at exactly t = t_min, or touched) and "
-           << near_ties << (near_ties == 1 ? " is a near-tie" : " are near-ties")
-           << " (closer than double's resolution, 2^-52 relative): decisions that any rounding "
-              "makes by "
-              "chance.\n";
+    } else {
+        if (listed == total)
+            md << "Its wrong pixels are all listed under their scenes: ";
+        else
+            md << "Of its " << total << " wrong pixels, " << listed
+               << " are listed under their scenes (those of scenes with at most " << kWrongListed
+               << "): ";
+        md << Plural(exact_ties, "exact tie", "exact ties")
+           << " of TraceRay's rules (a sphere met at exactly $t = t_{min}$, or touched)"
+           << (neither > 0 ? ", " : " and ") << Plural(near_ties, "near-tie", "near-ties")
+           << " (closer than double's resolution, $2^{-52}$ relative)";
+        if (neither > 0)
+            md << " and " << neither << " neither";
+        md << ". A tie is a decision that any rounding makes by chance.\n";
+    }
+    const CostComparison c = CompareCosts(results);
+    long stable_wrong_where_exact_dearer = 0;
+    for (const SceneResult& r : results)
+        if (std::find(c.exact_dearer.begin(), c.exact_dearer.end(), r.scene.name) !=
+            c.exact_dearer.end())
+            stable_wrong_where_exact_dearer += r.Of(kStableDouble).differing;
     md << "- **exact** is right on every pixel by construction and costs " << Times(exact.cost)
-       << " of double/book (" << Times(exact.cost_figure) << " on Figure 2-10, "
-       << Times(exact.worst_cost) << " at worst): its filter decided all but " << settled
-       << " of the " << pixels << " pixels of this study in double, and GMP settled those. ";
-    if (exact.cost <= stable.cost)
-        md << "On these scenes it is no dearer than double/stable, so when the image must be "
-              "right, use exact; its price rises with the pixels its filter must hand to GMP "
-              "(see each scene's count).\n";
-    else
-        md << "It is dearer than double/stable"
-           << (all_ties ? ", whose few wrong pixels are all ties or near-ties" : "")
-           << "; use exact when every pixel must be right, or to check another variant.\n";
+       << " of double/book (geometric mean; " << Times(exact.cost_figure) << " on Figure 2-10, "
+       << Times(exact.worst_cost) << " at worst, on " << exact.worst_cost_scene
+       << "): its filter decided all but " << settled << " of the " << pixels
+       << " pixels of this study in double, and GMP settled those. ";
+    if (most_settled > 0 && most_settled_scene == exact.worst_cost_scene)
+        md << "Its dearest scene is also the one where GMP settled the most pixels ("
+           << most_settled << "). ";
+    md << "Against double/stable: " << DearerSentence(c, results.size())
+       << " (see [What a better image costs]"
+       << "(#what-a-better-image-costs)). Use exact when every pixel must be right, or to "
+          "check another variant";
+    if (!c.exact_dearer.empty()) {
+        const bool everywhere = c.exact_dearer.size() == results.size();
+        md << (everywhere ? "; double/stable costs less on every scene and "
+                          : "; where exact is the dearer, double/stable costs less and ");
+        if (stable_wrong_where_exact_dearer == 0)
+            md << "gets every pixel right " << (everywhere ? "as well" : "there too");
+        else
+            md << "is wrong on " << Plural(stable_wrong_where_exact_dearer, "pixel", "pixels")
+               << (everywhere ? " in all" : " there");
+    }
+    md << ".\n";
     const Summary& fbook = by.at("float/book");
     const Summary& fstable = by.at("float/stable");
     md << "- **float** costs " << Times(fbook.cost) << " (book) and " << Times(fstable.cost)
@@ -598,8 +739,9 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
        << results.size() - fbook.refuses.size() << " scenes float renders; it refuses "
        << Join(fbook.refuses) << ", whose magnitudes fall outside its range.";
     if (Contains(fstable.wrong_on, "giant_ground"))
-        md << " The stable quadratic cannot save float on giant_ground: there c = <CO, CO> - r^2 "
-              "cancels before any root is taken.";
+        md << " The stable quadratic cannot save float on giant_ground: there "
+              "$c = \\langle \\vec{CO}, \\vec{CO} \\rangle - r^2$ cancels before any root is "
+              "taken.";
     md << "\n";
     const Summary& lbook = by.at("long-double/book");
     const Summary& lstable = by.at("long-double/stable");
@@ -608,37 +750,10 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
        << " (stable): 11 more bits than double, paid for in x87 code. long-double/book is wrong "
           "on "
        << lbook.wrong_on.size() << (lbook.wrong_on.size() == 1 ? " scene, " : " scenes, ")
-       << Join(lbook.wrong_on) << "; double/book on " << book.wrong_on.size()
-       << ": the extra bits postpone the book formula's breakdown, they do not remove it. "
-          "long-double/stable is wrong on "
-       << Join(lstable.wrong_on) << ".\n";
-}
-
-void Targets(std::ostream& md, const SceneResult* fig, const std::vector<SceneResult>& results) {
-    md << "## Against the targets\n\nReported, not asserted (issue 4, item 9); medians, so a "
-          "ratio near its target may land on either side from one run to the next.\n\n";
-    std::vector<double> stable;
-    std::vector<std::string> over;
-    std::string worst;
-    for (const SceneResult& r : results) {
-        stable.push_back(r.Of(kStableDouble).median_ms / r.Of(kBookDouble).median_ms);
-        if (stable.back() > 1.5)
-            over.push_back(r.scene.name + " (" + Times(stable.back()) + ")");
-        if (stable.back() == *std::max_element(stable.begin(), stable.end()))
-            worst = r.scene.name;
-    }
-    if (fig) {
-        const double s = fig->Of(kStableDouble).median_ms / fig->Of(kBookDouble).median_ms;
-        const double e = fig->Of(kExact).median_ms / fig->Of(kBookDouble).median_ms;
-        md << "- double/stable within 1.5x of double/book: " << Times(s) << " on Figure 2-10 at "
-           << fig->scene.size << " x " << fig->scene.size << ", " << (s <= 1.5 ? "met" : "not met")
-           << "; over all " << results.size() << " scenes " << Times(GeometricMean(stable))
-           << " (geometric mean), " << Times(*std::max_element(stable.begin(), stable.end()))
-           << " at worst (" << worst << "); above 1.5x on " << Join(over) << ".\n";
-        md << "- exact within 2x of double/book on Figure 2-10 at " << fig->scene.size << " x "
-           << fig->scene.size << ": " << Times(e) << ", " << (e <= 2 ? "met" : "not met")
-           << ".\n\n";
-    }
+       << Join(lbook.wrong_on) << "; double/book on " << book.wrong_on.size();
+    if (!lbook.wrong_on.empty() && lbook.wrong_on.size() < book.wrong_on.size())
+        md << ": the extra bits postpone the book formula's breakdown, they do not remove it";
+    md << ". long-double/stable is wrong on " << Join(lstable.wrong_on) << ".\n";
 }
 
 std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions& options) {
@@ -658,16 +773,25 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
           "(`--precision exact`: every decision of Listing 2-4 mathematically true for the "
           "scene's numbers). tests/test_accuracy_doc.cpp re-renders every count below and "
           "fails when one no longer matches.\n\n";
-    md << "Regenerate this page and its error maps with\n\n```sh\n" << kCommand << "\n```\n\n";
+    // The command that made this page: the documented one, with any option it was run with.
+    std::string command = kCommand;
+    if (options.reps != StudyOptions{}.reps)
+        command += " --reps " + std::to_string(options.reps);
+    if (options.extreme_size != StudyOptions{}.extreme_size)
+        command += " --size " + std::to_string(options.extreme_size);
+    if (options.scenes_dir != StudyOptions{}.scenes_dir)
+        command += " --scenes " + options.scenes_dir;
+    md << "Regenerate this page and its error maps with\n\n```sh\n" << command << "\n```\n\n";
     md << "The variants (`chapter02_basic --precision P --quadratic Q`):\n\n"
           "- float, double, long-double: the scalar type of CanvasToViewport through TraceRay "
           "(Listings 2-2 to 2-5), with GLM vectors of that type ([docs/precision.md]"
           "(precision.md)).\n"
-          "- book: Listing 2-5 as printed, b*b - 4*a*c and (-b +- sqrt(disc)) / 2a "
+          "- book: Listing 2-5 as printed, the discriminant $b^2 - 4ac$ as `b*b - 4*a*c` and "
+          "the roots $(-b \\pm \\sqrt{\\mathrm{disc}}) / 2a$ "
           "([`intersect_ray_sphere.h`](../chapter02_basic/intersect_ray_sphere.h)).\n"
           "- stable: the discriminant in the geometric form of Haines, Guenther and "
-          "Akenine-Moeller (Ray Tracing Gems, ch. 7), 4a (r^2 - |l|^2), and the roots q/a and "
-          "c/q ([`intersect_ray_sphere_stable.h`]"
+          "Akenine-Moeller (Ray Tracing Gems, ch. 7), $4a(r^2 - \\lvert \\ell \\rvert^2)$, and the "
+          "roots $q/a$ and $c/q$ ([`intersect_ray_sphere_stable.h`]"
           "(../chapter02_basic/variants/intersect_ray_sphere_stable.h)).\n"
           "- exact: every decision of Listings 2-2 and 2-4 mathematically true for the scene's "
           "doubles and the rational rays of E1..E3; a floating-point filter with a proven "
@@ -682,11 +806,7 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
        << "- A refused variant is one whose stated range of magnitudes (`CheckRange`) does "
           "not hold the scene; it renders nothing.\n\n";
 
-    const SceneResult* fig = nullptr;
-    for (const SceneResult& r : results)
-        if (r.scene.name == "figure_2_10")
-            fig = &r;
-    Targets(md, fig, results);
+    PriceOfBetterImages(md, results);
 
     md << "## Pixels differing from exact, at a glance\n\n| scene |";
     for (const Variant& v : AllVariants())

@@ -13,7 +13,7 @@ namespace cgfs {
 struct Window::Impl {
     SDL_Window* window = nullptr;
     TTF_Font* font = nullptr;
-    int Cw = 0, Ch = 0, width = 0, height = 0;
+    int Cw = 0, Ch = 0, width = 0, height = 0, strip = 0;
     bool sdl_initialized = false, ttf_initialized = false;
 
     ~Impl() {
@@ -94,6 +94,9 @@ Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_uniqu
     const std::string advice = "; use -o FILE.png to write the image instead";
     // The program's own SIGINT and SIGTERM handlers quit at once, even mid-render.
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    // The window's own X11 framebuffer, not a GL texture behind it: one copy of the
+    // pixels beside the canvas, however large.
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     if (QuietSDLInit() != 0)
         throw WindowError(std::string("no display (") + SDL_GetError() + ")" + advice);
     impl_->sdl_initialized = true;
@@ -111,7 +114,8 @@ Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_uniqu
     impl_->Cw = Cw;
     impl_->Ch = Ch;
     impl_->width = std::max(Cw, kMinWidth);
-    impl_->height = Ch + kStripHeight;
+    impl_->strip = std::max(0, std::min(kStripHeight, kMaxSide - Ch));
+    impl_->height = Ch + impl_->strip;
     impl_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
                                      impl_->width, impl_->height, 0);
     SDL_Surface* surface = impl_->window ? SDL_GetWindowSurface(impl_->window) : nullptr;
@@ -140,7 +144,7 @@ void Window::SetStatus(const std::vector<std::string>& lines) {
     SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
     if (!surface)
         return;
-    SDL_Rect strip{0, impl_->Ch, impl_->width, kStripHeight};
+    SDL_Rect strip{0, impl_->Ch, impl_->width, impl_->strip};
     SDL_FillRect(surface, &strip, SDL_MapRGB(surface->format, 32, 34, 40));
     // Right of a narrow canvas, the strip's color too, so the canvas's edge shows.
     if (impl_->width > impl_->Cw) {
@@ -151,7 +155,7 @@ void Window::SetStatus(const std::vector<std::string>& lines) {
     int y = impl_->Ch + margin;
     for (const std::string& text : lines)
         for (const std::string& line : Wrap(impl_->font, text, impl_->width - 2 * margin)) {
-            if (y + line_height > impl_->Ch + kStripHeight)
+            if (y + line_height > impl_->Ch + impl_->strip)
                 break;
             SDL_Surface* rendered =
                 TTF_RenderUTF8_Blended(impl_->font, line.c_str(), SDL_Color{230, 230, 230, 255});
@@ -170,8 +174,17 @@ void Window::SetTitle(const std::string& title) {
 }
 
 WindowEvent Window::WaitEvent(int timeout_ms) {
+    // Polled, not SDL_WaitEventTimeout: that one wakes itself by sending an X event to a
+    // window a window manager may just have closed (BadWindow, and Xlib exits).
+    const Uint64 until = SDL_GetTicks64() + static_cast<Uint64>(timeout_ms);
     SDL_Event e;
-    while (SDL_WaitEventTimeout(&e, timeout_ms)) {
+    for (;;) {
+        if (!SDL_PollEvent(&e)) {
+            if (SDL_GetTicks64() >= until)
+                return {WindowEvent::timeout};
+            SDL_Delay(2);
+            continue;
+        }
         switch (e.type) {
         case SDL_QUIT:
             return {WindowEvent::quit};
@@ -198,7 +211,6 @@ WindowEvent Window::WaitEvent(int timeout_ms) {
             break;
         }
     }
-    return {WindowEvent::timeout};
 }
 
 } // namespace cgfs

@@ -24,6 +24,9 @@ class Window {
     static constexpr int kStripHeight = 140;
     // A canvas narrower than this widens the window, so that the strip stays readable.
     static constexpr int kMinWidth = 600;
+    // SDL's largest window side: a canvas taller than kMaxSide - kStripHeight gets what is
+    // left for its strip, none at kMaxSide.
+    static constexpr int kMaxSide = 16384;
 
     // Throws WindowError when there is no usable display or font.
     Window(const std::string& title, int Cw, int Ch);

@@ -10,8 +10,15 @@ target_compile_definitions(chapter02_tests PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(chapter02_tests ADD_LABELS 1)
 
+# The real binary (with --no-memory under the sanitizers, whose shadow memory
+# would fail the scaled peak-memory checks).
+set(program_args $<TARGET_FILE:chapter02_basic>)
+if(CGFS_SANITIZE)
+  list(APPEND program_args --no-memory)
+endif()
+
 # The real binary in a real X server: the window must show the canvas.
-add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:chapter02_basic>)
+add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh ${program_args})
 set_tests_properties(window PROPERTIES TIMEOUT 180)
 if(CGFS_SANITIZE)
   # SDL's X11, GL and D-Bus libraries keep allocations until exit that LeakSanitizer
@@ -21,11 +28,7 @@ if(CGFS_SANITIZE)
 endif()
 
 # Signals, limits, existing files and memory, against the real binary.
-set(signals_args $<TARGET_FILE:chapter02_basic>)
-if(CGFS_SANITIZE)
-  list(APPEND signals_args --no-memory)
-endif()
-add_test(NAME signals_and_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh ${signals_args})
+add_test(NAME signals_and_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh ${program_args})
 set_tests_properties(signals_and_limits PROPERTIES TIMEOUT 300)
 
 # The code follows .clang-format.

@@ -1,6 +1,6 @@
 // The extreme scenes (chapter02_basic/scenes/extreme): at 200 x 200, how many
 // pixels each variant gets wrong against the exact image, and the exact facts
-// each scene was built on (docs/accuracy.md).
+// each scene was built on (the counts are in docs/accuracy.md, the facts in docs/precision.md).
 
 #include "program/scene_file.h"
 #include "variants/exact_render.h"
@@ -170,7 +170,7 @@ TEST_CASE("extreme scene crossing_plane: rays leaving a sphere at exactly t = 1 
     CHECK(TraceRayExact(scene, kSize, kSize, -30, -40).t == 1.0L);
     CHECK(TraceRayExact(scene, kSize, kSize, 51, 0).sphere != 0);
     // Blue (-0.375, 0.25, 1.5), r = 0.75: V = (0.175, 0.15, 1) of canvas (35, 30) is on it,
-    // |V - C|^2 = 0.3025 + 0.01 + 0.25 = 0.5625 = r^2, so the ray leaves blue at t = 1.
+    // |V - C|^2 = 0.3025 + 0.01 + 0.25 = 0.5625 = r^2, so the ray enters blue at t = 1.
     const ExactTrace blue = TraceRayExact(scene, kSize, kSize, 35, 30);
     CHECK(blue.sphere == 1);
     CHECK(blue.t == 1.0L);

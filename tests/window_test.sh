@@ -6,6 +6,8 @@
 # Esc, closing and signals quit, and that with no display it exits 1 suggesting -o.
 set -euo pipefail
 bin=$(realpath "$1")
+memory=1 # --no-memory skips the peak-memory check (sanitizers inflate memory)
+[ "${2:-}" = --no-memory ] && memory=0
 here=$(dirname "$(realpath "$0")")
 # An extreme scene whose variants render differently (docs/accuracy.md).
 scene=$(realpath "$here/../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
@@ -30,7 +32,7 @@ done
 cat >inside.sh <<'INSIDE'
 set -euo pipefail
 source "$1"
-bin=$2 scene=$3
+bin=$2 scene=$3 memory=$4
 
 title_has() {
     local wid=$1 want=$2
@@ -98,6 +100,20 @@ xdotool windowfocus --sync "$wid"
 xdotool key Escape
 wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
+
+# Peak memory, scaled: the window may hold at most 2.5 GB at 16384 x 16384, so
+# 2.5 GB / 16 = 156 MB at 4096 x 4096 (the canvas is 50 MB of it).
+if [ "$memory" = 1 ]; then
+    /usr/bin/time -f %M -o rss.txt "$bin" --size 4096x4096 >out.txt 2>err.txt &
+    for _ in $(seq 100); do grep -q "^rendered" out.txt && break; sleep 0.1; done
+    wid=$(find_window)
+    xdotool windowfocus --sync "$wid" 2>/dev/null || true
+    xdotool key --window "$wid" q
+    for _ in $(seq 50); do [ -s rss.txt ] && break; sleep 0.1; done
+    kb=$(tail -1 rss.txt)
+    [ "$kb" -le 156250 ] || fail "the 4096x4096 window peaked at $kb kB"
+    echo "the 4096x4096 window peaks at $kb kB (at most 156250)"
+fi
 
 # Signals: SIGTERM while the window is busy rendering, SIGINT while it waits.
 "$bin" --size 6000x6000 --precision long-double --quadratic stable >out.txt 2>err.txt &
@@ -212,5 +228,5 @@ xdotool key q
 wait_exit "$pid" || fail "Q: exit status $?"
 INSIDE
 
-xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$here/window_lib.sh" "$bin" "$scene"
+xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$here/window_lib.sh" "$bin" "$scene" "$memory"
 echo "window test passed"

@@ -1,12 +1,17 @@
 // libFuzzer target: any bytes either parse or raise SceneError; what parses
-// renders at 8 x 8 in every variant, the exact image's filter and GMP included,
-// even where CheckRange would refuse it (out of range must still not crash).
+// renders at 8 x 8 in every variant and every view, the exact image's filter and
+// GMP included, even where CheckRange would refuse it (out of range must still
+// not crash), and the probe prints two of its pixels in every variant.
 
 #include "program/scene_file.h"
+#include "variants/probe.h"
 #include "variants/variant.h"
+#include "variants/views.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -18,7 +23,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     cgfs::Canvas canvas(8, 8);
-    for (const cgfs::Variant& variant : cgfs::AllVariants())
-        cgfs::RenderVariant(variant, scene, canvas);
+    for (const cgfs::Variant& variant : cgfs::AllVariants()) {
+        for (cgfs::View view : cgfs::AllViews())
+            cgfs::RenderView(view, variant, scene, canvas);
+        for (auto [x, y] : {std::pair{0, 0}, std::pair{-4, 3}}) {
+            std::ostringstream out;
+            cgfs::PrintProbe(out, scene, 8, 8, x, y, variant);
+        }
+    }
     return 0;
 }
