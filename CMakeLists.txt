@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(CGFS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CGFS_TSAN "Build with ThreadSanitizer (the threaded tests)" OFF)
 option(CGFS_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 option(CGFS_TESTS "Build the tests" ON)
 
@@ -18,6 +19,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(CGFS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(CGFS_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(glm REQUIRED)

@@ -169,6 +169,10 @@ void Window::SetStatus(const std::vector<std::string>& lines) {
     impl_->Present();
 }
 
+void Window::Present() {
+    impl_->Present();
+}
+
 void Window::SetTitle(const std::string& title) {
     SDL_SetWindowTitle(impl_->window, title.c_str());
 }

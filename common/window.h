@@ -40,6 +40,8 @@ class Window {
     // width; lines beyond the strip's height are dropped from the end.
     void SetStatus(const std::vector<std::string>& lines);
     void SetTitle(const std::string& title);
+    // Presents what the window already holds (after an expose), without a canvas.
+    void Present();
     // Waits at most timeout_ms for the next event the program cares about.
     WindowEvent WaitEvent(int timeout_ms);
 

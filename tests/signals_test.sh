@@ -47,6 +47,17 @@ for sig in INT TERM HUP; do
     done
 done
 
+# A render of more than a second shows one progress line on a terminal (here the
+# pseudo-terminal of script(1)), redrawn in place and cleared; none in a pipe.
+script -qec "'$bin' ${big[*]} --threads 1 -o progress.ppm" /dev/null >tty.txt
+grep -q $'\rrendering  *[0-9]*%  [0-9.]* s elapsed, about [0-9.]* s left' tty.txt ||
+    fail "no progress line on a terminal: $(tr '\r' '\n' <tty.txt | head -3)"
+grep -q $'\r\033\[K' tty.txt || fail "the progress line was not cleared"
+"$bin" "${big[@]}" --threads 1 -o progress.ppm 2>pipe.txt
+[ ! -s pipe.txt ] || fail "progress written to a pipe: $(head -c 200 pipe.txt)"
+rm -f progress.ppm
+echo "a long render shows progress on a terminal, and nothing in a pipe"
+
 # A file-size limit: SIGXFSZ is ignored, the write fails with EFBIG like any write error.
 status=0
 prlimit --fsize=10000 "$bin" --size 200x200 -o small.ppm 2>err.txt || status=$?

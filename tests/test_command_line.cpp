@@ -150,6 +150,10 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
          "option --probe given twice: --probe '0,0' and --probe '1,1'"},
         {{"-o", out, "--", "a.scene", "--size", "8x8"},
          "more than one scene file: 'a.scene' and '--size'"},
+        {{"--threads", "0", "-o", out}, "--threads '0': expected a whole number 1..256"},
+        {{"--threads", "-2", "-o", out}, "--threads '-2': expected a whole number 1..256"},
+        {{"--threads=two", "-o", out}, "--threads 'two': expected a whole number 1..256"},
+        {{"--threads", "257", "-o", out}, "--threads '257': expected a whole number 1..256"},
         {{"--view", "depth-map", "-o", out},
          "--view 'depth-map': expected one of image, viewport, discriminant, depth, regions or "
          "error"},
@@ -263,6 +267,18 @@ TEST_CASE("command line: write failures exit 1 with the path and the system's re
         CHECK(run.status == 1);
         CHECK(run.err == "chapter02_basic: error: " + out + ": File too large\n");
         CHECK(Listing(dir).empty());
+    }
+}
+
+TEST_CASE("command line: --threads N writes the same file for every N") {
+    const fs::path dir = FreshFolder("threads");
+    std::string first;
+    for (const char* n : {"1", "2", "3", "7", "256"}) {
+        const std::string out = (dir / (std::string(n) + ".ppm")).string();
+        REQUIRE(RunWith({"--size", "33x21", "--threads", n, "-o", out}).status == 0);
+        if (first.empty())
+            first = Slurp(out);
+        CHECK(Slurp(out) == first);
     }
 }
 

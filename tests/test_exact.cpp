@@ -2,10 +2,14 @@
 // against the unfiltered GMP path on whole images, and how often the filter decides.
 
 #include "image_file.h"
+#include "program/scene_file.h"
 #include "render.h"
+#include "variants/double_double.h"
+#include "variants/exact_double_double.h"
 #include "variants/exact_filter.h"
 #include "variants/exact_rational.h"
 #include "variants/exact_render.h"
+#include "variants/exact_staged.h"
 
 #include <doctest/doctest.h>
 
@@ -87,6 +91,56 @@ Scene Inside() { // the camera inside a sphere, and on another's surface
 Scene Ground() { // a giant sphere as ground just under the camera, small spheres on it
     const double R = 1e6;
     return With({{{0, -R - 1, 0}, R, kGreen}, {{0, 0, 4}, 1, kRed}, {{2, -0.5, 6}, 0.5, kBlue}});
+}
+
+// The scenes that defeat the double filter (tests/scenes/ holds larger ones): n spheres
+// sharing a center, radii one ulp apart upward or downward from r.
+Scene Concentric(int n, Vec3<double> center, double r, bool up, double V = 1, double d = 1) {
+    Scene scene = With({}, V, V, d);
+    for (int i = 0; i < n; ++i) {
+        scene.spheres.push_back(
+            {center, r,
+             Color{static_cast<std::uint8_t>(i % 256), static_cast<std::uint8_t>(i / 256), 9}});
+        r = std::nextafter(r, up ? 2 * r : 0.0);
+    }
+    return scene;
+}
+
+// A sphere whose surface is almost the projection plane, at index `at` among n - 1 spheres
+// behind the camera.
+Scene NearPlane(int n, Vec3<double> center, double r, int at, double d = 1) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(n) * 7919 + static_cast<std::uint64_t>(at));
+    auto uniform = [&](double lo, double hi) {
+        return std::uniform_real_distribution<double>(lo, hi)(rng);
+    };
+    Scene scene = With({}, 1, 1, d);
+    for (int i = 0; i < n; ++i) {
+        if (i == at) {
+            scene.spheres.push_back({center, r, kBlue});
+            continue;
+        }
+        const double z = -uniform(2, 100);
+        scene.spheres.push_back({{uniform(-2, 2) * z, uniform(-2, 2) * z, z},
+                                 uniform(0.05, 0.45) * -z,
+                                 Color{static_cast<std::uint8_t>(i % 256), 0, 0}});
+    }
+    return scene;
+}
+
+// The kinds of tests/scenes/ with few spheres, at the sizes the cross-checks afford.
+std::vector<Scene> SmallAdversarialScenes() {
+    const double R = 1e15, R2 = 0x1.1p48, R3 = 7.0000000000000125e14;
+    return {Concentric(200, {0, 0, 3}, 1, true),
+            Concentric(150, {0.5, -0.25, 5}, 2, false),
+            Concentric(120, {0, 0, 0.5}, 4, true, 2),
+            Concentric(200, {0.3, -1.3, 2.9}, std::sqrt(2.0), true),
+            Concentric(100, {-0.70710678118654757, 0.57735026918962573, 6.2831853071795862},
+                       std::exp(1.0), false, 1.7320508075688772),
+            Concentric(100, {1.0 / 3, -1.0 / 7, std::log(2.0)}, std::acos(-1.0), true,
+                       std::sqrt(2.0), 0.91629073187415511),
+            NearPlane(200, {0, 0, 1 + R}, R, 0),
+            NearPlane(150, {0.1, -0.05, 0.75 + R2}, R2, 149, 0.75),
+            NearPlane(100, {0, 0.01, 1.25 - R3}, R3, 50, 1.249999999999999)};
 }
 
 } // namespace
@@ -407,7 +461,168 @@ TEST_CASE("exact: a repeated sphere is left out, not settled in GMP") {
     CHECK(std::count(filtered.Pixels().begin(), filtered.Pixels().end(), kRed) > 100);
 }
 
+TEST_CASE("exact: double-double arithmetic stays within its proven bounds") {
+    // Against rationals: TwoSum and TwoProd exact; Add within 3.001 u^2 (|x| + |y|); Mul within
+    // 3.001 u^2 |x b| by a double, 8.01 u^2 |x y| by a pair; every result normalized.
+    std::mt19937_64 rng(20261215);
+    auto random_double = [&](int scale) {
+        const double m = std::uniform_real_distribution<double>(-1, 1)(rng);
+        return std::ldexp(m,
+                          static_cast<int>(rng() % static_cast<unsigned>(2 * scale + 1)) - scale);
+    };
+    auto pair = [&](int scale) { // a normalized pair: hi, then a low part below its ulp / 2
+        const double hi = random_double(scale);
+        return TwoSum(hi, hi * std::ldexp(random_double(0), -54));
+    };
+    auto value = [](DoubleDouble x) -> mpq_class { return mpq_class(x.hi) + mpq_class(x.lo); };
+    auto normalized = [](DoubleDouble x) { return x.hi + x.lo == x.hi; };
+    const mpq_class u2(1, mpz_class(1) << 106); // u^2
+    for (int trial = 0; trial < 2000; ++trial) {
+        CAPTURE(trial);
+        const double a = random_double(60), b = random_double(60);
+        const mpq_class A(a), B(b), exact_sum = A + B, exact_product = A * B;
+        CHECK(value(TwoSum(a, b)) == exact_sum);
+        CHECK(value(TwoProd(a, b)) == exact_product);
+        const DoubleDouble x = pair(60), y = trial % 3 ? pair(60) : Neg(TwoSum(x.hi, 0));
+        const mpq_class X = value(x), Y = value(y);
+        const DoubleDouble sum = Add(x, y), product = Mul(x, y), scaled = Mul(x, b);
+        CHECK(normalized(sum));
+        CHECK(normalized(product));
+        CHECK(normalized(scaled));
+        const mpq_class sum_error = abs(value(sum) - (X + Y)),
+                        sum_bound = mpq_class(3001, 1000) * u2 * (abs(X) + abs(Y));
+        const mpq_class product_error = abs(value(product) - X * Y),
+                        product_bound = mpq_class(801, 100) * u2 * abs(X * Y);
+        const mpq_class scaled_error = abs(value(scaled) - X * B),
+                        scaled_bound = mpq_class(3001, 1000) * u2 * abs(X * B);
+        CHECK(sum_error <= sum_bound);
+        CHECK(product_error <= product_bound);
+        CHECK(scaled_error <= scaled_bound);
+        CHECK(Less(x, y) == (X < Y));
+    }
+}
+
+TEST_CASE("exact: double-double settles what double cannot, GMP only true ties") {
+    SUBCASE("two spheres one ulp apart: the filter defers, double-double picks the nearer") {
+        const Scene scene = Concentric(2, {0, 0, 3}, 1, true); // the larger, later, is nearer
+        CHECK(ExactFilter(scene, 8, 8).Trace(0, 0) == ExactFilter::kUndecided);
+        std::vector<Contender> contenders;
+        ExactFilter(scene, 8, 8).Sift(0, 0, contenders);
+        CHECK(contenders.size() == 2);
+        ExactDoubleDouble(scene, 8, 8).Refine(0, 0, contenders);
+        REQUIRE(contenders.size() == 1);
+        CHECK(contenders[0].sphere == 1);
+        CHECK(contenders[0].s == -1);
+        CHECK(ExactScene(scene, 8, 8).Trace(0, 0) == 1);
+    }
+    SUBCASE("a miss by one ulp of radius next to a tangent: undecided in double, then out") {
+        const Scene scene = With({{{0, 0, 255}, std::nextafter(39.0, 0.0), kRed}});
+        std::vector<Contender> contenders;
+        ExactFilter(scene, 168, 1).Sift(26, 0, contenders);
+        REQUIRE(contenders.size() == 1);
+        CHECK(contenders[0].s == 0); // disc < 0 by 2^-52 of its terms
+        ExactDoubleDouble(scene, 168, 1).Refine(26, 0, contenders);
+        CHECK(contenders.empty());
+        ExactStagedTracer tracer(scene, 168, 1);
+        CHECK(tracer.Trace(26, 0) == -1);
+        CHECK(tracer.Stats().by_double_double == 1);
+    }
+    SUBCASE("an exact tie at t = 3 reaches GMP with only the two spheres that tie") {
+        Scene scene = With({{{1, 0, 4}, 1, kRed}, {{4, 0, 7}, 5, kBlue}}); // D = (1/3, 0, 1)
+        for (int i = 0; i < 50; ++i) // behind the camera: decided, and left out, by the filter
+            scene.spheres.push_back({{0, 0, -10.0 - i}, 1, kGreen});
+        ExactStagedTracer tracer(scene, 3, 1);
+        CHECK(tracer.Trace(1, 0) == 0);
+        CHECK(tracer.Stats().by_rationals == 1);
+        CHECK(tracer.Stats().spheres_in_rationals == 2);
+    }
+    SUBCASE("a sphere through the plane at the pixel: f(1) = 0 goes to GMP alone") {
+        const Scene scene = NearPlane(100, {0, 0, 1 + 1e15}, 1e15, 40);
+        ExactStagedTracer tracer(scene, 8, 8);
+        CHECK(tracer.Trace(0, 0) == 40); // t2 = 1 exactly on the axis
+        CHECK(tracer.Stats().spheres_in_rationals == 1);
+        CHECK(tracer.Trace(1, 1) == 40); // f(1) = |D|^2 - 1 > 0, decided in double-double
+        CHECK(tracer.Stats().by_double_double == 1);
+    }
+}
+
+TEST_CASE("exact: full-mantissa tangents stay undecided in double-double, GMP says hit") {
+    // C = 2D + (r, 0, 0) for D = (0, y/16, 1.1): the ray's distance to C is r, disc = 0
+    // exactly, yet beta^2 and a c need more than 106 bits: double-double cannot call it.
+    int tangents = 0;
+    for (const double r : {0.70710678118654757, 0.57735026918962573, 0.31830988618379069,
+                           1.7320508075688772, 0.69314718055994529, 2.7182818284590451}) {
+        for (int y = -7; y <= 7; y += 2) {
+            CAPTURE(r);
+            CAPTURE(y);
+            const Scene scene = With({{{r, y / 8.0, 2.2}, r, kRed}}, 1, 1, 1.1);
+            REQUIRE(BookDiscriminant(scene, 16, 16, 0, y, scene.spheres[0]) == 0);
+            std::vector<Contender> contenders = {{0, 0, {}, {}}};
+            ExactDoubleDouble(scene, 16, 16).Refine(0, y, contenders);
+            REQUIRE(contenders.size() == 1);
+            CHECK(contenders[0].s == 0); // no sign for a disc of exactly 0
+            ExactStagedTracer tracer(scene, 16, 16);
+            CHECK(tracer.Trace(0, y) == 0);
+            CHECK(tracer.Stats().by_rationals == 1);
+            ++tangents;
+        }
+    }
+    CHECK(tangents == 48);
+}
+
+TEST_CASE("exact: full-mantissa roots at exactly t = 1 stay undecided in double-double") {
+    // C = (0, Dy, d/2), r = d/2: D = (0, Dy, d) is on the sphere, f(1) = 0 and t1 = 1, while
+    // a and beta need more than 106 bits; a wrong sign of f(1) would drop the sphere.
+    const double Vh = 0.91629073187415511;
+    int roots = 0;
+    for (const double d : {1.1, 0.70710678118654757, 1.7320508075688772, 3.1415926535897931}) {
+        for (const int y : {-4, -2, -1, 1, 2, 4}) {
+            CAPTURE(d);
+            CAPTURE(y);
+            const Scene scene = With({{{0, y * Vh / 16, d / 2}, d / 2, kRed}}, 1, Vh, d);
+            const ExactTrace exact = TraceRayExact(scene, 16, 16, 0, y);
+            REQUIRE(exact.sphere == 0);
+            REQUIRE(exact.t == 1);
+            std::vector<Contender> contenders = {{0, 0, {}, {}}};
+            ExactDoubleDouble(scene, 16, 16).Refine(0, y, contenders);
+            REQUIRE(contenders.size() == 1);
+            CHECK(contenders[0].s == 0);
+            ExactStagedTracer tracer(scene, 16, 16);
+            CHECK(tracer.Trace(0, y) == 0);
+            ++roots;
+        }
+    }
+    CHECK(roots == 24);
+}
+
+TEST_CASE("exact: filtered equals unfiltered on small scenes that defeat the double filter") {
+    // The staged decision (filter, sphere by sphere, double-double, GMP) against pure GMP.
+    const std::vector<Scene> scenes = SmallAdversarialScenes();
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        CAPTURE(i);
+        REQUIRE(ExactFilter::Applies(scenes[i], 24, 24));
+        ExactStats stats;
+        CheckFilteredEqualsUnfiltered(scenes[i], 24, 24, &stats);
+        CHECK(stats.pixels_settled_exactly <= 4); // the one pixel where f(1) = 0, at most
+        CheckFilteredEqualsUnfiltered(scenes[i], 17, 13);
+    }
+}
+
 TEST_SUITE("slow") {
+    TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes of tests/scenes") {
+        // 10000 spheres one ulp apart, full mantissas, a sphere almost the projection plane
+        // among spheres behind the camera: 17 x 13, every pixel against pure GMP.
+        for (const char* name :
+             {"concentric_ulp_10000", "concentric_ulp_3000_down", "concentric_ulp_1000_inside",
+              "full_mantissa_10000", "full_mantissa_4000_down", "full_mantissa_1500_inside",
+              "near_plane_10000", "near_plane_5000_last", "near_plane_2000_inside"}) {
+            CAPTURE(name);
+            const Scene scene =
+                LoadSceneFile(std::string(CGFS_SOURCE_DIR "/tests/scenes/") + name + ".scene");
+            CheckFilteredEqualsUnfiltered(scene, 17, 13);
+        }
+    }
+
     TEST_CASE("exact: filtered equals unfiltered on random scenes across the range") {
         // Scaling every length by 2^k leaves every t, so every pixel, unchanged: the filtered
         // render at scale 2^k must equal the unfiltered one at scale 1, for k up to +-90.

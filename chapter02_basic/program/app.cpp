@@ -2,11 +2,13 @@
 
 #include "image_file.h"
 #include "printable.h"
+#include "progress.h"
 #include "scene_file.h"
 #include "variants/probe.h"
 #include "variants/variant.h"
 
 #include <chrono>
+#include <iostream>
 #include <new>
 #include <optional>
 #include <ostream>
@@ -62,7 +64,12 @@ int RenderToFile(const Options& options, const Scene& scene, std::ostream& err) 
         ImageFileWriter writer(*options.output);
         Canvas canvas(options.Cw, options.Ch);
         ViewStats stats;
-        RenderView(options.view, options.variant, scene, canvas, &stats);
+        ProgressLine progress(err, &err == &std::cerr && ProgressLine::StderrIsTerminal());
+        RenderControl control;
+        control.threads = options.threads;
+        control.progress = [&](double fraction) { progress.Update(fraction); };
+        RenderView(options.view, options.variant, scene, canvas, &stats, control);
+        progress.Clear();
         writer.Write(canvas);
         writer.Commit();
         if (options.view == View::error)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <thread>
 
 namespace cgfs {
 
@@ -70,6 +71,11 @@ std::string ViewNames() {
 
 } // namespace
 
+int DefaultThreads() {
+    const unsigned n = std::thread::hardware_concurrency();
+    return n == 0 ? 1 : static_cast<int>(std::min<unsigned>(n, kMaxThreads));
+}
+
 Options ParseCommandLine(const std::vector<std::string>& args) {
     Options options;
     bool quadratic_given = false, options_end = false;
@@ -133,6 +139,15 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
                 throw UsageError("--view '" + PrintableName(*v) + "': expected one of " +
                                  ViewNames());
             options.view = *view;
+        } else if (auto v = value1("--threads")) {
+            const std::string& t = *v;
+            const bool digits = !t.empty() && t.size() <= 3 &&
+                                t.find_first_not_of("0123456789") == std::string::npos;
+            const int n = digits ? std::stoi(t) : 0;
+            if (n < 1 || n > kMaxThreads)
+                throw UsageError("--threads '" + PrintableName(t) +
+                                 "': expected a whole number 1.." + std::to_string(kMaxThreads));
+            options.threads = n;
         } else if (auto v = value1("--probe")) {
             options.probe = ParseProbe(*v);
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -155,7 +170,8 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
 
 std::string Usage() {
     return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm] [--size WxH]
-                       [--precision P] [--quadratic Q] [--view V] [--probe X,Y]
+                       [--precision P] [--quadratic Q] [--view V]
+                       [--threads N] [--probe X,Y]
 
 Renders a scene the way Chapter 2 of Computer Graphics from Scratch does
 (the built-in Figure 2-10 scene when no SCENE file is given), in a window
@@ -176,6 +192,8 @@ Options:
                         regions       Table 2-1's region of the smallest root
                         error         pixels unlike the exact image, in magenta
                                       (the count is printed on stderr)
+  --threads N         render on N threads, 1..256 (default: the machine's
+                      hardware threads); the image is the same for every N
   --probe X,Y         print every value computed for canvas pixel (X, Y), in
                       the book's centered coordinates, and exit
   --                  every argument after it is a scene file

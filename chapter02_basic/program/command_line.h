@@ -12,22 +12,27 @@
 
 namespace cgfs {
 
-struct Options {
-    std::optional<std::string> scene_path; // the built-in Figure 2-10 scene when absent
-    std::optional<std::string> output;     // a .png or .ppm file; the window when absent
-    int Cw = 600, Ch = 600;
-    Variant variant;                          // --precision, --quadratic
-    View view = View::image;                  // --view
-    std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
-    bool help = false;
-};
-
 // A bad command line; what() is the message without the program's name.
 struct UsageError : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
 constexpr int kMaxCanvasSide = 16384;
+constexpr int kMaxThreads = 256;
+
+// The machine's hardware threads, 1 when it does not say.
+int DefaultThreads();
+
+struct Options {
+    std::optional<std::string> scene_path; // the built-in Figure 2-10 scene when absent
+    std::optional<std::string> output;     // a .png or .ppm file; the window when absent
+    int Cw = 600, Ch = 600;
+    Variant variant;                          // --precision, --quadratic
+    View view = View::image;                  // --view
+    int threads = DefaultThreads();           // --threads
+    std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
+    bool help = false;
+};
 
 Options ParseCommandLine(const std::vector<std::string>& args);
 std::string Usage();

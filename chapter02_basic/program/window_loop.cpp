@@ -9,12 +9,16 @@
 #include "variants/views.h"
 #include "window.h"
 
+#include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <new>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 namespace cgfs {
 
@@ -43,13 +47,16 @@ class WindowLoop {
         if (options.scene_path)
             watch_.emplace(*options.scene_path);
     }
+    ~WindowLoop() { StopRender(); }
 
     int Run();
 
   private:
-    void Render();
+    void StartRender();
+    void StopRender();
+    void FinishRender();
     void Reload();
-    void ShowStrip() { window_.SetStatus(StripLines(strip_)); }
+    void ShowStrip();
     std::string ProbeText(int x, int y) const {
         std::ostringstream text;
         PrintProbe(text, scene_, options_.Cw, options_.Ch, x, y, variant_);
@@ -68,23 +75,87 @@ class WindowLoop {
     Variant variant_;
     View view_;
     Window window_;
-    Canvas canvas_;
     StripState strip_;
     std::optional<FileWatch> watch_;
     std::optional<std::pair<int, int>> mouse_;
+
+    // The render runs off the event loop, into canvas_, which the loop leaves alone
+    // until done_; meanwhile the window keeps showing the previous picture.
+    Canvas canvas_;
+    std::thread render_;
+    std::atomic<bool> cancel_{false}, done_{false};
+    std::atomic<double> progress_{0};
+    ViewStats next_stats_;
+    Variant next_variant_;
+    View next_view_ = View::image;
+    std::exception_ptr render_error_;
+    std::chrono::steady_clock::time_point render_start_;
+    bool rendering_ = false, shown_ = false;
 };
 
-void WindowLoop::Render() {
-    const auto start = std::chrono::steady_clock::now();
-    RenderView(view_, variant_, scene_, canvas_, &strip_.stats);
+void WindowLoop::StartRender() {
+    StopRender();
+    cancel_ = false;
+    done_ = false;
+    progress_ = 0;
+    next_variant_ = variant_;
+    next_view_ = view_;
+    render_error_ = nullptr;
+    render_start_ = std::chrono::steady_clock::now();
+    rendering_ = true;
+    render_ = std::thread([this, scene = scene_] {
+        try {
+            RenderControl control;
+            control.threads = options_.threads;
+            control.progress = [this](double f) { progress_ = f; };
+            control.cancel = &cancel_;
+            RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control);
+        } catch (const RenderCancelled&) {
+        } catch (...) {
+            render_error_ = std::current_exception();
+        }
+        done_ = true;
+    });
+}
+
+// Cancels the render in flight, if any, and waits for its thread.
+void WindowLoop::StopRender() {
+    if (!render_.joinable())
+        return;
+    cancel_ = true;
+    render_.join();
+    rendering_ = false;
+}
+
+void WindowLoop::FinishRender() {
+    render_.join();
+    rendering_ = false;
+    if (render_error_)
+        std::rethrow_exception(render_error_); // out of memory: the window cannot go on
     strip_.render_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    strip_.variant = variant_;
-    strip_.view = view_;
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - render_start_)
+            .count();
+    strip_.stats = next_stats_;
+    strip_.variant = next_variant_;
+    strip_.view = next_view_;
     window_.Show(canvas_);
-    window_.SetTitle(WindowTitle(variant_, strip_.render_ms));
-    std::cout << "rendered " << Name(variant_) << " " << Name(view_) << " in " << strip_.render_ms
-              << " ms" << std::endl;
+    shown_ = true;
+    window_.SetTitle(WindowTitle(next_variant_, strip_.render_ms));
+    std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_) << " in "
+              << strip_.render_ms << " ms" << std::endl;
+}
+
+void WindowLoop::ShowStrip() {
+    std::vector<std::string> lines = StripLines(strip_);
+    if (rendering_) {
+        char line[96];
+        std::snprintf(line, sizeof line, "rendering %s, %s: %.0f%% (a key cancels it)",
+                      Name(variant_).c_str(), Name(view_).c_str(), 100 * progress_.load());
+        lines.insert(lines.begin() + 1, line);
+        window_.SetTitle(WindowTitle(variant_, 0) + " | rendering " +
+                         std::to_string(int(100 * progress_.load())) + "%");
+    }
+    window_.SetStatus(lines);
 }
 
 // A scene with an error keeps the last good image; the error shows until fixed.
@@ -95,9 +166,10 @@ void WindowLoop::Reload() {
         Scene next = LoadSceneFile(*options_.scene_path);
         if (const auto range_error = CheckRange(variant_, next))
             throw SceneError(PrintableName(*options_.scene_path) + ": error: " + *range_error);
+        StopRender();
         scene_ = std::move(next);
         strip_.error.clear();
-        Render();
+        StartRender();
     } catch (const SceneError& e) {
         strip_.error = e.what();
         std::cerr << e.what() << std::endl;
@@ -105,21 +177,35 @@ void WindowLoop::Reload() {
 }
 
 int WindowLoop::Run() {
-    Render();
+    StartRender();
     ShowStrip();
+    auto last_strip = std::chrono::steady_clock::now();
     for (;;) {
         const WindowEvent event = window_.WaitEvent(50);
         const bool key = event.kind == WindowEvent::key_press;
         if (event.kind == WindowEvent::quit || (key && event.key == 'q'))
             return 0;
+        if (rendering_ && done_) {
+            FinishRender();
+            ShowStrip();
+        }
         if (key && event.key == 's') {
             // The view as shown, not the strip; a failed save keeps the window open.
-            const std::string name = NextScreenshotName();
-            try {
-                WriteImage(name, canvas_);
-                std::cout << "saved " << name << std::endl;
-            } catch (const ImageFileError& e) {
-                std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
+            if (rendering_ && !shown_) {
+                std::cerr << "chapter02_basic: nothing to save until the first render ends"
+                          << std::endl;
+            } else if (rendering_) {
+                std::cerr << "chapter02_basic: the picture is being rendered again; S saves "
+                             "once it is shown"
+                          << std::endl;
+            } else {
+                const std::string name = NextScreenshotName();
+                try {
+                    WriteImage(name, canvas_);
+                    std::cout << "saved " << name << std::endl;
+                } catch (const ImageFileError& e) {
+                    std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
+                }
             }
         }
         if (key && (event.key == 'p' || event.key == 'f' || event.key == 'v')) {
@@ -130,20 +216,28 @@ int WindowLoop::Run() {
             if (!(next_variant == variant_) || next_view != view_) {
                 variant_ = next_variant;
                 view_ = next_view;
-                Render();
+                StartRender(); // cancels the render in flight, if any
             }
         }
         if (key && event.key == 'r')
             Reload();
         if (event.kind == WindowEvent::timeout) {
-            if (watch_ && watch_->Poll()) {
+            const auto now = std::chrono::steady_clock::now();
+            const bool changed = watch_ && watch_->Poll();
+            if (changed)
                 Reload();
+            if (changed || (rendering_ && now - last_strip > std::chrono::milliseconds(200))) {
                 ShowStrip();
+                last_strip = now;
             }
             continue;
         }
-        if (event.kind == WindowEvent::redraw)
-            window_.Show(canvas_);
+        if (event.kind == WindowEvent::redraw) {
+            if (shown_ && !rendering_)
+                window_.Show(canvas_);
+            else
+                window_.Present();
+        }
         if (event.kind == WindowEvent::mouse_move || event.kind == WindowEvent::click)
             mouse_ = CanvasPixel(event.Sx, event.Sy);
         if (event.kind == WindowEvent::click && mouse_)
@@ -152,6 +246,7 @@ int WindowLoop::Run() {
                               : std::vector<std::string>{"move the mouse over the picture to "
                                                          "probe a pixel; click prints --probe"};
         ShowStrip();
+        last_strip = std::chrono::steady_clock::now();
     }
 }
 

@@ -77,6 +77,87 @@ ExactFilter::ExactFilter(const Scene& scene, int Cw, int Ch)
     }
 }
 
+ExactFilter::Ray ExactFilter::RayOf(int x, int y) const {
+    // E1..E3 as the book computes them, each within gamma_2 of the exact ray.
+    Ray ray;
+    ray.Dx = x * Vw_ / Cw_;
+    ray.Dy = y * Vh_ / Ch_;
+    ray.Dz = d_;
+    ray.abs_Dx = std::fabs(ray.Dx);
+    ray.abs_Dy = std::fabs(ray.Dy);
+    ray.abs_Dz = std::fabs(ray.Dz);
+    ray.a = (ray.Dx * ray.Dx + ray.Dy * ray.Dy) + ray.Dz * ray.Dz; // k = 7; its own magnitude
+    return ray;
+}
+
+namespace {
+
+struct Bounded {
+    double value, error; // |value - exact| <= error
+};
+
+// A value and T, the same tree on absolute values: eps(k) T bounds its error (the lemma).
+struct Term {
+    double value, T;
+};
+
+// beta = <C, D>, k = 5.
+template <typename Sphere, typename Ray> Term BetaOf(const Sphere& f, const Ray& ray) {
+    return {(f.cx * ray.Dx + f.cy * ray.Dy) + f.cz * ray.Dz,
+            (f.abs_cx * ray.abs_Dx + f.abs_cy * ray.abs_Dy) + f.abs_cz * ray.abs_Dz};
+}
+
+// f(1) = a - 2 beta + c, k = 9 (c is a leaf of depth 2).
+template <typename Sphere, typename Ray>
+int SignF1(const Sphere& f, const Ray& ray, const Term& beta) {
+    return CertainSign((ray.a - 2 * beta.value) + f.c, eps(9) * ((ray.a + 2 * beta.T) + f.abs_c));
+}
+
+// beta - a, k = 8: the vertex beta / a against t = 1.
+template <typename Ray> int SignBetaMinusA(const Ray& ray, const Term& beta) {
+    return CertainSign(beta.value - ray.a, eps(8) * (beta.T + ray.a));
+}
+
+// disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 12.
+template <typename Sphere, typename Ray> Bounded LagrangeDisc(const Sphere& f, const Ray& ray) {
+    const double X = f.cy * ray.Dz - f.cz * ray.Dy,
+                 abs_X = f.abs_cy * ray.abs_Dz + f.abs_cz * ray.abs_Dy;
+    const double Y = f.cz * ray.Dx - f.cx * ray.Dz,
+                 abs_Y = f.abs_cz * ray.abs_Dx + f.abs_cx * ray.abs_Dz;
+    const double Z = f.cx * ray.Dy - f.cy * ray.Dx,
+                 abs_Z = f.abs_cx * ray.abs_Dy + f.abs_cy * ray.abs_Dx;
+    const double ar2 = ray.a * f.r2;
+    const double cross2 = (X * X + Y * Y) + Z * Z;
+    const double abs_cross2 = (abs_X * abs_X + abs_Y * abs_Y) + abs_Z * abs_Z;
+    return {ar2 - cross2, eps(12) * (ar2 + abs_cross2)};
+}
+
+// disc = beta^2 - a c first (k = 12, cheap); Lagrange's form when that is too close.
+template <typename Sphere, typename Ray>
+int SignDisc(const Sphere& f, const Ray& ray, const Term& beta) {
+    const int sdisc = CertainSign(beta.value * beta.value - ray.a * f.c,
+                                  eps(12) * (beta.T * beta.T + ray.a * f.abs_c));
+    if (sdisc != 0)
+        return sdisc;
+    const Bounded disc = LagrangeDisc(f, ray);
+    return CertainSign(disc.value, disc.error);
+}
+
+// N = beta + s sqrt(disc) and a bound on its error (docs/exact.md, "Comparing roots").
+template <typename Sphere, typename Ray>
+Bounded NumeratorOf(const Sphere& f, const Ray& ray, const Term& beta, int s) {
+    const Bounded disc = LagrangeDisc(f, ray);
+    const double q = std::sqrt(std::fmax(disc.value, 0.0));
+    // |sqrt(disc~) - sqrt(disc)| <= min(error / sqrt(disc~), sqrt(error)).
+    const double sqrt_error = disc.value > disc.error ? disc.error / q : std::sqrt(disc.error);
+    return {beta.value + s * q,
+            (eps(5) * beta.T + sqrt_error) + 3 * u * (std::fabs(beta.value) + q)};
+}
+
+} // namespace
+
+// The one pass keeps its own inline copy of the helpers' formulas: through them it ran about
+// a fifth slower on Figure 2-10. Sift, for the pixels it leaves undecided, uses the helpers.
 int ExactFilter::Trace(int x, int y) const {
     // E1..E3 as the book computes them, each within gamma_2 of the exact ray.
     const double Dx = x * Vw_ / Cw_, Dy = y * Vh_ / Ch_, Dz = d_;
@@ -90,9 +171,6 @@ int ExactFilter::Trace(int x, int y) const {
         double beta, abs_beta;
         double N, N_error; // N = beta + s sqrt(disc), computed when first compared
         bool have_N;
-    };
-    struct Bounded {
-        double value, error; // |value - exact| <= error
     };
     auto disc_of = [&](const FilterSphere& f) -> Bounded {
         // disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 12.
@@ -160,6 +238,34 @@ int ExactFilter::Trace(int x, int y) const {
         best = cand;
     }
     return best.sphere;
+}
+
+void ExactFilter::Sift(int x, int y, std::vector<Contender>& contenders) const {
+    const Ray ray = RayOf(x, y);
+    contenders.clear();
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+        const FilterSphere& f = spheres_[i];
+        const Term beta = BetaOf(f, ray);
+        const int offer =
+            OfferOf([&] { return SignF1(f, ray, beta); }, [&] { return SignBetaMinusA(ray, beta); },
+                    [&] { return SignDisc(f, ray, beta); });
+        if (offer == kNoOffer)
+            continue;
+        Contender c;
+        c.sphere = static_cast<int>(i);
+        c.s = offer;
+        contenders.push_back(c);
+    }
+    if (SettledBy(contenders) != kUnsettled)
+        return;
+    for (Contender& c : contenders) {
+        // [N~ - 2 E_N, N~ + 2 E_N] rounded holds N: E_N >= 3u |N~| covers both roundings.
+        const FilterSphere& f = spheres_[static_cast<std::size_t>(c.sphere)];
+        const Bounded N = NumeratorOf(f, ray, BetaOf(f, ray), c.s != 0 ? c.s : -1);
+        c.low = {N.value - 2 * N.error, 0};
+        c.high = {c.s != 0 ? N.value + 2 * N.error : std::numeric_limits<double>::infinity(), 0};
+    }
+    DropFarther(contenders);
 }
 
 } // namespace cgfs

@@ -2,6 +2,7 @@
 // The floating-point filter of the exact image: each of TraceRay's decisions
 // in double with a proven error bound, or "undecided" (docs/exact.md, "The filter").
 
+#include "exact_stages.h"
 #include "scene.h"
 
 #include <vector>
@@ -21,7 +22,16 @@ class ExactFilter {
     // or kUndecided when some decision is too close to call in double.
     int Trace(int x, int y) const;
 
+    // Every decision the filter can make for pixel (x, y), sphere by sphere: the spheres that
+    // may still be chosen, in scene order, each with its root when decided and bounds on
+    // N = beta + s sqrt(disc) (unscaled); none proven farther than a decided root is kept.
+    void Sift(int x, int y, std::vector<Contender>& contenders) const;
+
   private:
+    struct Ray {
+        double Dx, Dy, Dz, abs_Dx, abs_Dy, abs_Dz, a;
+    };
+    Ray RayOf(int x, int y) const;
     struct FilterSphere {
         double cx, cy, cz, abs_cx, abs_cy, abs_cz;
         double r2;       // r * r

@@ -51,53 +51,111 @@ int SignPlusTwoSqrts(const mpq_class& p, int u, const mpq_class& A, int v, const
     return sp * SignPlusSqrt(p * p - A - B, -u * v, 4 * A * B);
 }
 
-long double RoundToLongDouble(const ExactRoot& root) {
+namespace {
+
+// t = (beta + s sqrt(disc)) / a to about `bits` bits, for any root t > 0: where beta and
+// s sqrt(disc) have opposite signs, the conjugate c / (beta - s sqrt(disc)), c = (beta^2 -
+// disc) / a, adds two numbers of one sign, so no digit is lost to cancellation.
+mpf_class CloseGuess(const ExactRoot& root, mp_bitcnt_t bits) {
+    const mpf_class sqrt_disc(sqrt(mpf_class(root.disc, bits)), bits);
+    const mpf_class beta(root.beta, bits);
+    if (sgn(root.beta) * root.s >= 0)
+        return mpf_class((beta + root.s * sqrt_disc) / mpf_class(root.a, bits), bits);
+    const mpq_class c = (root.beta * root.beta - root.disc) / root.a;
+    return mpf_class(mpf_class(c, bits) / (beta - root.s * sqrt_disc), bits);
+}
+
+// The largest n in [lo, hi] with at_least(n), for at_least true at lo and monotone
+// (true up to the answer, false above). Gallops from the guess g, then bisects: at most
+// about 2 log2(hi - lo) + 2 calls, whatever the guess.
+template <typename AtLeast>
+mpz_class LargestAtLeast(mpz_class lo, mpz_class hi, mpz_class g, AtLeast&& at_least) {
+    g = g < lo ? lo : g > hi ? hi : g;
+    mpz_class step = 1;
+    if (at_least(g)) {
+        lo = g; // then search up: the answer is in [g, hi]
+        while (lo < hi) {
+            const mpz_class next = lo + step > hi ? hi : mpz_class(lo + step);
+            if (!at_least(next)) {
+                hi = next - 1;
+                break;
+            }
+            lo = next;
+            step *= 2;
+        }
+    } else {
+        hi = g - 1; // search down: the answer is in [lo, g - 1]
+        while (lo < hi) {
+            const mpz_class next = hi - step < lo ? lo : mpz_class(hi - step);
+            if (at_least(next)) {
+                lo = next;
+                break;
+            }
+            hi = next - 1;
+            step *= 2;
+        }
+    }
+    while (lo < hi) { // at_least(lo), and the answer is at most hi
+        const mpz_class mid = (lo + hi + 1) / 2;
+        if (at_least(mid))
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+} // namespace
+
+long double RoundToLongDouble(const ExactRoot& root, int* comparisons) {
     constexpr int P = std::numeric_limits<long double>::digits;
     static_assert(std::numeric_limits<long double>::radix == 2);
     static_assert(P <= std::numeric_limits<unsigned long>::digits);
-    const mp_bitcnt_t precision = 2 * P + 64;
-
-    // A close guess from GMP's floats; the exact comparisons below make it exact.
-    mpf_class t =
-        (mpf_class(root.beta, precision) + root.s * sqrt(mpf_class(root.disc, precision))) /
-        mpf_class(root.a, precision);
-    long e = 0;
-    mpf_get_d_2exp(&e, t.get_mpf_t()); // t in [2^(e-1), 2^e)
-
-    // m = floor(t 2^k) with exactly P + 2 bits: P kept, one to round, one more.
-    long k = P + 2 - e;
-    mpz_class m;
-    auto sign_of_t2k_minus = [&](const mpz_class& n) { // sign(t 2^k - n), a > 0
+    int count = 0;
+    // sign(t 2^k - n) = sign((beta 2^k - n a) + s sqrt(disc 4^k)), as a > 0: exact.
+    auto sign_t2k_minus = [&](long k, const mpz_class& n) {
+        ++count;
         return SignPlusSqrt(root.beta * Pow2(k) - n * root.a, root.s, root.disc * Pow2(2 * k));
     };
-    for (;;) {
-        mpf_class y = t;
-        if (k >= 0)
-            mpf_mul_2exp(y.get_mpf_t(), t.get_mpf_t(), static_cast<mp_bitcnt_t>(k));
-        else
-            mpf_div_2exp(y.get_mpf_t(), t.get_mpf_t(), static_cast<mp_bitcnt_t>(-k));
-        m = mpz_class(y);
-        while (sign_of_t2k_minus(m) < 0)
-            --m;
-        while (sign_of_t2k_minus(m + 1) >= 0)
-            ++m;
-        const std::size_t bits = mpz_sizeinbase(m.get_mpz_t(), 2);
-        if (bits == static_cast<std::size_t>(P + 2))
-            break;
-        k += bits < static_cast<std::size_t>(P + 2) ? 1 : -1;
-    }
-    const bool exact = sign_of_t2k_minus(m) == 0;
+
+    // A guess without cancellation (128 bits), then exact comparisons settle every bit of it.
+    const mpf_class guess = CloseGuess(root, 128);
+    long e = 1;
+    if (sgn(guess) > 0)
+        mpf_get_d_2exp(&e, guess.get_mpf_t()); // guess in [2^(e-1), 2^e)
+
+    // The exponent: the largest j with t >= 2^(j-1), so that t is in [2^(j-1), 2^j).
+    const long span = 1L << 20; // far beyond any exponent a scene's doubles can make
+    const long exponent = LargestAtLeast(e - span, e + span, e, [&](const mpz_class& j) {
+                              return sign_t2k_minus(1 - j.get_si(), 1) >= 0;
+                          }).get_si();
+
+    // m = floor(t 2^k) with exactly P + 2 bits: P kept, one to round, one more.
+    const long k = P + 2 - exponent;
+    mpf_class scaled = guess;
+    if (k >= 0)
+        mpf_mul_2exp(scaled.get_mpf_t(), guess.get_mpf_t(), static_cast<mp_bitcnt_t>(k));
+    else
+        mpf_div_2exp(scaled.get_mpf_t(), guess.get_mpf_t(), static_cast<mp_bitcnt_t>(-k));
+    const mpz_class low = mpz_class(1) << (P + 1), high = (mpz_class(1) << (P + 2)) - 1;
+    const mpz_class m = LargestAtLeast(low, high, mpz_class(scaled), [&](const mpz_class& n) {
+        return sign_t2k_minus(k, n) >= 0;
+    });
+
+    const bool exact = sign_t2k_minus(k, m) == 0;
+    if (comparisons != nullptr)
+        *comparisons = count;
     const bool round_bit = mpz_tstbit(m.get_mpz_t(), 1);
     const bool sticky = mpz_tstbit(m.get_mpz_t(), 0) || !exact;
     mpz_class kept = m >> 2;
     if (round_bit && (sticky || mpz_odd_p(kept.get_mpz_t())))
         ++kept;
-    long exponent = 2 - k;
+    long result_exponent = 2 - k;
     if (mpz_sizeinbase(kept.get_mpz_t(), 2) > static_cast<std::size_t>(P)) {
         kept >>= 1; // rounded up to 2^P, which is even
-        ++exponent;
+        ++result_exponent;
     }
-    return std::ldexp(static_cast<long double>(kept.get_ui()), static_cast<int>(exponent));
+    return std::ldexp(static_cast<long double>(kept.get_ui()), static_cast<int>(result_exponent));
 }
 
 void CheckExactScene(const Scene& scene) {
@@ -134,43 +192,58 @@ ExactScene::ExactScene(const Scene& scene, int Cw, int Ch) {
     }
 }
 
-int ExactScene::Trace(int x, int y, ExactRoot* nearest) const {
+ExactScene::Pixel ExactScene::PixelOf(int x, int y) const {
     // E1..E3 exactly; O = 0, so CO = -C and b = -2 <C, D> (beta = <C, D>).
-    const mpq_class Dx = x * Vw_over_Cw_, Dy = y * Vh_over_Ch_;
-    const mpq_class a = Dx * Dx + Dy * Dy + d_ * d_;
+    Pixel p{x * Vw_over_Cw_, y * Vh_over_Ch_, 0};
+    p.a = p.Dx * p.Dx + p.Dy * p.Dy + d_ * d_;
+    return p;
+}
 
+// Listing 2-4's loop body for one sphere: it replaces *chosen when strictly nearer.
+void ExactScene::Consider(std::size_t i, const Pixel& p, int* chosen, ExactRoot* best) const {
+    const ExactSphere& sphere = spheres_[i];
+    const mpq_class beta = sphere.cx * p.Dx + sphere.cy * p.Dy + sphere.cz * d_;
+    // f(1) = a - 2 beta + c, the quadratic at t_min: < 0 puts 1 between the roots.
+    const int sf1 = Sign(p.a - 2 * beta + sphere.c);
+    const int sbeta_a = Sign(beta - p.a); // the vertex beta / a against t_min
+    mpq_class disc = beta * beta - p.a * sphere.c;
+    int s = 0; // which root is this sphere's nearest with t >= 1
+    if (sf1 < 0)
+        s = +1;
+    else if (sf1 == 0)
+        s = sbeta_a >= 0 ? -1 : +1; // t = 1 is a root: t2 when beta >= a, else t1
+    else if (sbeta_a > 0 && Sign(disc) >= 0)
+        s = -1;
+    if (s == 0)
+        return;
+    // TraceRay's strict <: a later sphere wins only when strictly nearer.
+    if (*chosen >= 0 && SignPlusTwoSqrts(beta - best->beta, s, disc, -best->s, best->disc) >= 0)
+        return;
+    *chosen = static_cast<int>(i);
+    best->beta = beta;
+    best->disc = std::move(disc);
+    best->s = s;
+}
+
+int ExactScene::Trace(int x, int y, ExactRoot* nearest) const {
+    const Pixel p = PixelOf(x, y);
     int chosen = -1;
     ExactRoot best;
-    mpq_class beta, f1, disc;
-    for (std::size_t i = 0; i < spheres_.size(); ++i) {
-        const ExactSphere& sphere = spheres_[i];
-        beta = sphere.cx * Dx + sphere.cy * Dy + sphere.cz * d_;
-        // f(1) = a - 2 beta + c, the quadratic at t_min: < 0 puts 1 between the roots.
-        f1 = a - 2 * beta + sphere.c;
-        const int sf1 = Sign(f1);
-        const int sbeta_a = Sign(beta - a); // the vertex beta / a against t_min
-        disc = beta * beta - a * sphere.c;
-        int s = 0; // which root is this sphere's nearest with t >= 1
-        if (sf1 < 0)
-            s = +1;
-        else if (sf1 == 0)
-            s = sbeta_a >= 0 ? -1 : +1; // t = 1 is a root: t2 when beta >= a, else t1
-        else if (sbeta_a > 0 && Sign(disc) >= 0)
-            s = -1;
-        if (s == 0)
-            continue;
-        // TraceRay's strict <: a later sphere wins only when strictly nearer.
-        if (chosen >= 0 && SignPlusTwoSqrts(beta - best.beta, s, disc, -best.s, best.disc) >= 0)
-            continue;
-        chosen = static_cast<int>(i);
-        best.beta = beta;
-        best.disc = disc;
-        best.s = s;
-    }
+    for (std::size_t i = 0; i < spheres_.size(); ++i)
+        Consider(i, p, &chosen, &best);
     if (nearest != nullptr && chosen >= 0) {
-        best.a = a;
+        best.a = p.a;
         *nearest = std::move(best);
     }
+    return chosen;
+}
+
+int ExactScene::Trace(int x, int y, const std::vector<Contender>& among) const {
+    const Pixel p = PixelOf(x, y);
+    int chosen = -1;
+    ExactRoot best;
+    for (const Contender& c : among)
+        Consider(static_cast<std::size_t>(c.sphere), p, &chosen, &best);
     return chosen;
 }
 

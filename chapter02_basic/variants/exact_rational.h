@@ -2,6 +2,7 @@
 // TraceRay's decisions made in GMP rationals, with no rounding anywhere
 // (docs/exact.md, "The decision procedure").
 
+#include "exact_stages.h"
 #include "scene.h"
 
 #include <gmpxx.h>
@@ -23,8 +24,10 @@ struct ExactRoot {
     int s = 0;
 };
 
-// t rounded to the nearest long double (ties to even), for a root t >= 1.
-long double RoundToLongDouble(const ExactRoot& root);
+// t rounded to the nearest long double (ties to even), for a root t > 0 (a > 0). Exact
+// comparisons fix every bit of a guess made without cancellation; galloping and bisection
+// bound them (about five, never more than about 180), counted in *comparisons if given.
+long double RoundToLongDouble(const ExactRoot& root, int* comparisons = nullptr);
 
 // The scene's numbers and the canvas's ray steps Vw / Cw, Vh / Ch as rationals.
 class ExactScene {
@@ -37,10 +40,19 @@ class ExactScene {
     // and (when one is chosen) its nearest root with t >= t_min = 1.
     int Trace(int x, int y, ExactRoot* nearest = nullptr) const;
 
+    // The same among the contenders' spheres only (in scene order), the others left out:
+    // the later stages' choice, once the earlier ones proved the others cannot be chosen.
+    int Trace(int x, int y, const std::vector<Contender>& among) const;
+
   private:
     struct ExactSphere {
         mpq_class cx, cy, cz, c; // C and c = <C, C> - r^2 (E11 with CO = -C)
     };
+    struct Pixel {
+        mpq_class Dx, Dy, a; // the exact ray's D_x, D_y and a = <D, D>
+    };
+    Pixel PixelOf(int x, int y) const;
+    void Consider(std::size_t i, const Pixel& p, int* chosen, ExactRoot* best) const;
     mpq_class Vw_over_Cw_, Vh_over_Ch_, d_;
     std::vector<ExactSphere> spheres_;
 };

@@ -2,10 +2,14 @@
 
 #include "exact_filter.h"
 #include "exact_rational.h"
+#include "exact_staged.h"
+#include "parallel_render.h"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <set>
+#include <vector>
 
 namespace cgfs {
 
@@ -30,36 +34,34 @@ Scene WithoutRepeatedSpheres(const Scene& scene) {
 
 } // namespace
 
-// Listing 2-2's loops and PutPixel, as in render.h; the filter first, GMP when it cannot decide.
-void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats) {
+// Listing 2-2's loops and PutPixel, the columns shared among threads, one tracer each;
+// the filter first, GMP only for what no stage decides.
+void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
+                 const RenderControl& control) {
     const Scene scene = WithoutRepeatedSpheres(all_spheres);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
-    const ExactScene exact(scene, Cw, Ch);
-    const bool filtered = ExactFilter::Applies(scene, Cw, Ch);
-    const ExactFilter filter(scene, Cw, Ch);
-    std::uint64_t pixels = 0, settled_exactly = 0;
-    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++) {
-        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++) {
-            int sphere = filtered ? filter.Trace(x, y) : ExactFilter::kUndecided;
-            if (sphere == ExactFilter::kUndecided) {
-                sphere = exact.Trace(x, y);
-                ++settled_exactly;
-            }
-            ++pixels;
-            canvas.PutPixel(x, y, ColorOf(scene, sphere));
+    std::vector<ExactStagedTracer> tracers(static_cast<std::size_t>(std::max(1, control.threads)),
+                                           ExactStagedTracer(scene, Cw, Ch));
+    ForEachColumn(Cw, control, [&](int worker, int x) {
+        ExactStagedTracer& tracer = tracers[static_cast<std::size_t>(worker)];
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
+            canvas.PutPixel(x, y, ColorOf(scene, tracer.Trace(x, y)));
+    });
+    if (stats != nullptr) {
+        *stats = {};
+        for (const ExactStagedTracer& tracer : tracers) {
+            stats->pixels += tracer.Stats().pixels;
+            stats->pixels_settled_exactly += tracer.Stats().by_rationals;
         }
     }
-    if (stats != nullptr)
-        *stats = {pixels, settled_exactly};
 }
 
-// Listing 2-2's loops and PutPixel, as in render.h.
+// Listing 2-2's loops and PutPixel, every pixel settled in GMP.
 void RenderExactUnfiltered(const Scene& scene, Canvas& canvas) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const ExactScene exact(scene, Cw, Ch);
-    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++)
-        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
-            canvas.PutPixel(x, y, ColorOf(scene, exact.Trace(x, y)));
+    ForEachCanvasPixel(
+        Cw, Ch, [&](int x, int y) { canvas.PutPixel(x, y, ColorOf(scene, exact.Trace(x, y))); });
 }
 
 ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y) {

@@ -3,6 +3,7 @@
 // mathematically true for the scene's doubles and the exact rays of E1..E3.
 
 #include "canvas.h"
+#include "render_control.h"
 #include "scene.h"
 
 #include <cstdint>
@@ -18,7 +19,8 @@ struct ExactStats {
 // D = (C_x Vw / Cw, C_y Vh / Ch, d) as rationals, O = 0, t in [1, inf). A filter
 // with a proven error bound decides most pixels; GMP rationals settle the rest.
 // Throws std::invalid_argument for a scene with a non-finite value or d <= 0.
-void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr);
+void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr,
+                 const RenderControl& control = {});
 
 // The same decisions, every one made in GMP rationals, no filter (for the cross-check).
 void RenderExactUnfiltered(const Scene& scene, Canvas& canvas);

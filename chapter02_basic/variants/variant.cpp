@@ -3,6 +3,7 @@
 #include "exact_render.h"
 #include "intersect_ray_sphere.h"
 #include "intersect_ray_sphere_stable.h"
+#include "parallel_render.h"
 #include "render.h"
 
 #include <algorithm>
@@ -70,11 +71,23 @@ bool Holds(Precision precision, const std::vector<Value>& values) {
     return true;
 }
 
-template <typename T> void RenderWith(Quadratic quadratic, const Scene& scene, Canvas& canvas) {
-    if (quadratic == Quadratic::stable)
-        Render<T, IntersectRaySphereStable<T>>(scene, canvas);
+// Listing 2-2 itself on one thread; on more, or with progress or cancel, its loop body
+// over columns (parallel_render.h), pixel for pixel the same image.
+template <typename T, auto Intersect>
+void RenderWith(const Scene& scene, Canvas& canvas, const RenderControl& control) {
+    if (control.Plain())
+        Render<T, Intersect>(scene, canvas);
     else
-        Render<T, IntersectRaySphere<T>>(scene, canvas);
+        RenderParallel<T, Intersect>(scene, canvas, control);
+}
+
+template <typename T>
+void RenderWith(Quadratic quadratic, const Scene& scene, Canvas& canvas,
+                const RenderControl& control) {
+    if (quadratic == Quadratic::stable)
+        RenderWith<T, IntersectRaySphereStable<T>>(scene, canvas, control);
+    else
+        RenderWith<T, IntersectRaySphere<T>>(scene, canvas, control);
 }
 
 } // namespace
@@ -136,16 +149,17 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
     return std::nullopt;
 }
 
-void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas) {
+void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
+                   const RenderControl& control) {
     switch (variant.precision) {
     case Precision::float_:
-        return RenderWith<float>(variant.quadratic, scene, canvas);
+        return RenderWith<float>(variant.quadratic, scene, canvas, control);
     case Precision::double_:
-        return RenderWith<double>(variant.quadratic, scene, canvas);
+        return RenderWith<double>(variant.quadratic, scene, canvas, control);
     case Precision::long_double:
-        return RenderWith<long double>(variant.quadratic, scene, canvas);
+        return RenderWith<long double>(variant.quadratic, scene, canvas, control);
     case Precision::exact:
-        return RenderExact(scene, canvas);
+        return RenderExact(scene, canvas, nullptr, control);
     }
 }
 

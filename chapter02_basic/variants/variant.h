@@ -3,6 +3,7 @@
 // through TraceRay, and the formula for the roots (docs/precision.md).
 
 #include "canvas.h"
+#include "render_control.h"
 #include "scene.h"
 
 #include <cmath>
@@ -52,6 +53,9 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
 
 // Listing 2-2 with the variant's arithmetic. Outside CheckRange the image may be
 // wrong, but nothing crashes.
-void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas);
+// With control, on control.threads threads, with progress and cancel; the image is
+// the same for every thread count.
+void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
+                   const RenderControl& control = {});
 
 } // namespace cgfs

@@ -5,6 +5,7 @@
 #include "exact_render.h"
 #include "intersect_ray_sphere.h"
 #include "intersect_ray_sphere_stable.h"
+#include "parallel_render.h"
 #include "probe.h"
 #include "quadratic_coefficients.h"
 #include "trace_ray.h"
@@ -12,9 +13,11 @@
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 namespace cgfs {
 
@@ -66,19 +69,33 @@ int IndexOf(Color c) {
     return c.r | (c.g << 8) | (c.b << 16);
 }
 
+// Every pixel, Listing 2-2's order within a column, the columns on control's threads
+// (ForEachColumn honors its cancel); f(worker, x, y) may only write pixel (x, y).
+template <typename F> void ForEachPixel(int Cw, int Ch, const RenderControl& control, F&& f) {
+    ForEachColumn(Cw, control, [&](int worker, int x) {
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
+            f(worker, x, y);
+    });
+}
+
 // The depth view's two passes: the range of closest_t, then the grey of each pixel.
 template <typename ClosestT>
-void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, ClosestT closest_t) {
+void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const RenderControl& control,
+                ClosestT closest_t) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const double inf = std::numeric_limits<double>::infinity();
-    double t_near = inf, t_far = -inf;
-    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+    // Each worker's own range, merged after.
+    const std::size_t workers = static_cast<std::size_t>(std::max(1, control.threads));
+    std::vector<double> nears(workers, inf), fars(workers, -inf);
+    ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
         if (const double t = closest_t(x, y); t < inf) {
-            t_near = std::min(t_near, t);
-            t_far = std::max(t_far, t);
+            nears[static_cast<std::size_t>(w)] = std::min(nears[static_cast<std::size_t>(w)], t);
+            fars[static_cast<std::size_t>(w)] = std::max(fars[static_cast<std::size_t>(w)], t);
         }
     });
-    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+    const double t_near = *std::min_element(nears.begin(), nears.end());
+    const double t_far = *std::max_element(fars.begin(), fars.end());
+    ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
         const double t = closest_t(x, y);
         canvas.PutPixel(x, y, t < inf ? DepthColor(t, t_near, t_far) : scene.background_color);
     });
@@ -90,13 +107,14 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, ClosestT c
 
 // Listings 2-3 to 2-5 in T with one formula (Intersect, and the probe's Discriminant).
 template <typename T, auto Intersect, auto Discriminant>
-void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats) {
+void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
+                     const RenderControl& control) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const T inf = std::numeric_limits<T>::infinity();
     const Vec3<T> O(0, 0, 0);
     if (view == View::depth) {
         const Scene indexed = IndexedScene(scene);
-        PaintDepth(scene, canvas, stats, [&](int x, int y) {
+        PaintDepth(scene, canvas, stats, control, [&](int x, int y) {
             const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
             const int chosen = IndexOf(TraceRay<T, Intersect>(O, D, T(1), inf, indexed));
             if (chosen < 0)
@@ -111,7 +129,7 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         });
         return;
     }
-    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+    ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
         const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
         if (view == View::viewport) {
             canvas.PutPixel(x, y, ViewportColor(double(D.x), double(D.y), scene));
@@ -139,12 +157,13 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
 
 template <typename T>
 void RenderFloatView(Quadratic quadratic, View view, const Scene& scene, Canvas& canvas,
-                     ViewStats* stats) {
+                     ViewStats* stats, const RenderControl& control) {
     if (quadratic == Quadratic::stable)
         RenderFloatView<T, IntersectRaySphereStable<T>, StableDiscriminant<T>>(view, scene, canvas,
-                                                                               stats);
+                                                                               stats, control);
     else
-        RenderFloatView<T, IntersectRaySphere<T>, BookDiscriminant<T>>(view, scene, canvas, stats);
+        RenderFloatView<T, IntersectRaySphere<T>, BookDiscriminant<T>>(view, scene, canvas, stats,
+                                                                       control);
 }
 
 // E11 in rationals, for the ray D of one pixel: a t^2 - 2 beta t + c = 0 with
@@ -153,12 +172,13 @@ struct ExactQuadratic {
     mpq_class a, beta, disc;
 };
 
-void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats) {
+void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
+                     const RenderControl& control) {
     CheckExactScene(scene);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     if (view == View::depth) {
         const ExactScene exact(scene, Cw, Ch);
-        PaintDepth(scene, canvas, stats, [&](int x, int y) {
+        PaintDepth(scene, canvas, stats, control, [&](int x, int y) {
             ExactRoot root;
             if (exact.Trace(x, y, &root) < 0)
                 return std::numeric_limits<double>::infinity();
@@ -171,7 +191,7 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         const auto ramp = [](long c, long C) {
             return static_cast<std::uint8_t>((255 * (2 * c + C) + C) / (2 * C));
         };
-        ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
             canvas.PutPixel(x, y, {ramp(x, Cw), ramp(y, Ch), 128});
         });
         return;
@@ -186,7 +206,7 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
     }
     const mpq_class Vw_over_Cw = mpq_class(scene.Vw) / Cw, Vh_over_Ch = mpq_class(scene.Vh) / Ch,
                     d(scene.d);
-    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+    ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
         const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
         const mpq_class a = Dx * Dx + Dy * Dy + d * d;
         int meets = 0;
@@ -212,16 +232,17 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
     });
 }
 
-void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats) {
+void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats,
+                     const RenderControl& control) {
     Canvas exact(canvas.Cw(), canvas.Ch());
-    RenderExact(scene, exact);
-    long differing = 0;
+    RenderExact(scene, exact, nullptr, control);
+    std::atomic<long> differing{0};
     if (variant.precision == Precision::exact) {
         canvas = exact;
     } else {
-        RenderVariant(variant, scene, canvas);
+        RenderVariant(variant, scene, canvas, control);
     }
-    ForEachCanvasPixel(canvas.Cw(), canvas.Ch(), [&](int x, int y) {
+    ForEachPixel(canvas.Cw(), canvas.Ch(), control, [&](int, int x, int y) {
         const int Sx = ScreenX(canvas.Cw(), x), Sy = ScreenY(canvas.Ch(), y);
         const bool wrong = !(canvas.At(Sx, Sy) == exact.At(Sx, Sy));
         differing += wrong;
@@ -297,20 +318,20 @@ Color Faded(Color exact) {
 }
 
 void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
-                ViewStats* stats) {
+                ViewStats* stats, const RenderControl& control) {
     if (view == View::image)
-        return RenderVariant(variant, scene, canvas);
+        return RenderVariant(variant, scene, canvas, control);
     if (view == View::error)
-        return RenderErrorView(variant, scene, canvas, stats);
+        return RenderErrorView(variant, scene, canvas, stats, control);
     switch (variant.precision) {
     case Precision::float_:
-        return RenderFloatView<float>(variant.quadratic, view, scene, canvas, stats);
+        return RenderFloatView<float>(variant.quadratic, view, scene, canvas, stats, control);
     case Precision::double_:
-        return RenderFloatView<double>(variant.quadratic, view, scene, canvas, stats);
+        return RenderFloatView<double>(variant.quadratic, view, scene, canvas, stats, control);
     case Precision::long_double:
-        return RenderFloatView<long double>(variant.quadratic, view, scene, canvas, stats);
+        return RenderFloatView<long double>(variant.quadratic, view, scene, canvas, stats, control);
     case Precision::exact:
-        return RenderExactView(view, scene, canvas, stats);
+        return RenderExactView(view, scene, canvas, stats, control);
     }
 }
 

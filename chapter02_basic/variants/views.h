@@ -48,8 +48,10 @@ Color Faded(Color exact);
 
 // Renders the view of the scene in the variant's arithmetic. Throws what
 // RenderVariant and RenderExact throw.
+// On control's threads, with its progress and cancel; the pixels are the same
+// for every thread count.
 void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
-                ViewStats* stats = nullptr);
+                ViewStats* stats = nullptr, const RenderControl& control = {});
 
 // One line that says what the colors mean, for the window's strip.
 std::string Legend(View view, const ViewStats& stats);

@@ -1,0 +1,33 @@
+#include "exact_staged.h"
+
+namespace cgfs {
+
+ExactStagedTracer::ExactStagedTracer(const Scene& scene, int Cw, int Ch)
+    : spheres_(scene.spheres.size()), exact_(scene, Cw, Ch),
+      filtered_(ExactFilter::Applies(scene, Cw, Ch)), filter_(scene, Cw, Ch),
+      double_double_(scene, Cw, Ch) {}
+
+int ExactStagedTracer::Settle(int x, int y) {
+    if (!filtered_) {
+        ++stats_.by_rationals;
+        stats_.spheres_in_rationals += spheres_;
+        return exact_.Trace(x, y);
+    }
+    // Some decision was too close for the one pass: decide sphere by sphere instead.
+    filter_.Sift(x, y, contenders_);
+    if (const int sphere = SettledBy(contenders_); sphere != kUnsettled) {
+        ++stats_.by_sifting;
+        return sphere;
+    }
+    stats_.spheres_in_double_double += contenders_.size();
+    double_double_.Refine(x, y, contenders_);
+    if (const int sphere = SettledBy(contenders_); sphere != kUnsettled) {
+        ++stats_.by_double_double;
+        return sphere;
+    }
+    ++stats_.by_rationals;
+    stats_.spheres_in_rationals += contenders_.size();
+    return exact_.Trace(x, y, contenders_);
+}
+
+} // namespace cgfs

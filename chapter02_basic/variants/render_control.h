@@ -1,0 +1,25 @@
+#pragma once
+// How a render runs: on how many threads, who hears of its progress, and the
+// flag that cancels it.
+
+#include <atomic>
+#include <functional>
+#include <stdexcept>
+
+namespace cgfs {
+
+struct RenderControl {
+    int threads = 1;
+    // Called on the rendering thread now and then with the fraction done, 0 to 1.
+    std::function<void(double)> progress;
+    // When it becomes true the render stops early and throws RenderCancelled.
+    const std::atomic<bool>* cancel = nullptr;
+
+    bool Plain() const { return threads <= 1 && !progress && cancel == nullptr; }
+};
+
+struct RenderCancelled : std::runtime_error {
+    RenderCancelled() : std::runtime_error("render cancelled") {}
+};
+
+} // namespace cgfs

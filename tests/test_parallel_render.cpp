@@ -1,0 +1,132 @@
+// --threads: the parallel path runs Listing 2-2's loop body over columns, and its
+// image is Render's, bit for bit, for every thread count; progress and cancel.
+
+#include "program/progress.h"
+#include "program/scene_file.h"
+#include "render.h"
+#include "variants/parallel_render.h"
+#include "variants/variant.h"
+#include "variants/views.h"
+
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <sstream>
+#include <vector>
+
+using namespace cgfs;
+
+namespace {
+
+Scene Shipped(const std::string& name) {
+    return LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/" + name + ".scene");
+}
+
+} // namespace
+
+TEST_CASE("parallel render: Render's image for every thread count") {
+    const Scene scenes[] = {Figure2_10Scene(), Shipped("crossing"),
+                            Shipped("extreme/telephoto_1e8")};
+    for (const Scene& scene : scenes)
+        for (const Variant& variant : AllVariants())
+            for (auto [Cw, Ch] : {std::pair{1, 1}, {2, 1}, {3, 2}, {17, 13}, {64, 33}}) {
+                CAPTURE(Name(variant));
+                CAPTURE(Cw);
+                CAPTURE(Ch);
+                Canvas one(Cw, Ch);
+                RenderVariant(variant, scene, one); // one thread: Listing 2-2 itself
+                for (int threads : {1, 2, 3, 7}) {
+                    RenderControl control;
+                    control.threads = threads;
+                    control.progress = [](double) {}; // the parallel path even for 1
+                    Canvas many(Cw, Ch);
+                    RenderVariant(variant, scene, many, control);
+                    CHECK(many.Pixels() == one.Pixels());
+                }
+            }
+    // Listing 2-2 itself, against the parallel template directly.
+    Canvas listing(99, 71), parallel(99, 71);
+    Render(Figure2_10Scene(), listing);
+    RenderParallel(Figure2_10Scene(), parallel, RenderControl{3, nullptr, nullptr});
+    CHECK(parallel.Pixels() == listing.Pixels());
+}
+
+TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") {
+    for (int threads : {1, 2, 7}) {
+        std::vector<std::atomic<int>> visits(41);
+        std::vector<double> reported;
+        RenderControl control{threads, [&](double f) { reported.push_back(f); }, nullptr};
+        ForEachColumn(41, control, [&](int worker, int x) {
+            CHECK(worker >= 0);
+            CHECK(worker < threads);
+            ++visits[static_cast<std::size_t>(x + 20)];
+        });
+        for (const auto& v : visits)
+            CHECK(v.load() == 1);
+        REQUIRE_FALSE(reported.empty());
+        CHECK(reported.back() == 1.0);
+        CHECK(std::is_sorted(reported.begin(), reported.end()));
+    }
+    std::atomic<bool> cancel{false};
+    std::atomic<int> columns{0};
+    RenderControl control{2, nullptr, &cancel};
+    CHECK_THROWS_AS(ForEachColumn(1000, control,
+                                  [&](int, int) {
+                                      if (++columns == 10)
+                                          cancel = true;
+                                  }),
+                    RenderCancelled);
+    CHECK(columns.load() < 1000);
+    // An exception in a worker reaches the caller.
+    CHECK_THROWS_AS(ForEachColumn(10, RenderControl{3, nullptr, nullptr},
+                                  [](int, int x) {
+                                      if (x == 2)
+                                          throw std::bad_alloc();
+                                  }),
+                    std::bad_alloc);
+}
+
+TEST_CASE("progress line: after a second, in place, cleared; nothing off a terminal") {
+    using namespace std::chrono_literals;
+    const auto t0 = ProgressLine::Clock::now();
+    {
+        std::ostringstream out;
+        ProgressLine line(out, false);
+        line.Update(0.5, t0 + 5s);
+        line.Clear();
+        CHECK(out.str().empty());
+    }
+    std::ostringstream out;
+    {
+        ProgressLine line(out, true, 1s);
+        line.Update(0.2, ProgressLine::Clock::now() + 500ms); // not yet a second
+        CHECK(out.str().empty());
+        line.Update(0.5, ProgressLine::Clock::now() + 2s);
+        CHECK(out.str().rfind("\rrendering  50%  2.0 s elapsed, about 2.0 s left ", 0) == 0);
+    }
+    // The destructor clears it: back to the start of the line, erased.
+    CHECK(out.str().size() > 7);
+    CHECK(out.str().substr(out.str().size() - 4) == "\r\033[K");
+}
+
+TEST_CASE("parallel render: every view is the same on 1, 2 and 7 threads") {
+    const Scene scene = Shipped("crossing");
+    for (View view : AllViews())
+        for (const Variant& variant : AllVariants()) {
+            CAPTURE(Name(view));
+            CAPTURE(Name(variant));
+            Canvas one(23, 17);
+            ViewStats one_stats;
+            RenderView(view, variant, scene, one, &one_stats);
+            for (int threads : {2, 7}) {
+                Canvas many(23, 17);
+                ViewStats stats;
+                RenderView(view, variant, scene, many, &stats,
+                           RenderControl{threads, nullptr, nullptr});
+                CHECK(many.Pixels() == one.Pixels());
+                CHECK(stats.differing_pixels == one_stats.differing_pixels);
+                CHECK(stats.t_near == one_stats.t_near);
+                CHECK(stats.t_far == one_stats.t_far);
+            }
+        }
+}
