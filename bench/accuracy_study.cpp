@@ -3,6 +3,7 @@
 // for pixel with the exact image.
 
 #include "image_file.h"
+#include "program/progress.h"
 #include "program/scene_file.h"
 #include "variants/exact_render.h"
 #include "variants/variant.h"
@@ -39,6 +40,7 @@ struct StudyOptions {
     int default_size = 600, extreme_size = 400;
     std::string scenes_dir = CGFS_SOURCE_DIR "/chapter02_basic/scenes/extreme";
     std::vector<std::string> only; // --scene NAME, repeatable
+    int threads = 1;               // --threads N: 1 keeps Listing 2-2's own loop
 };
 
 // Bad input: exit 2.
@@ -65,6 +67,7 @@ from the exact image.
   --size N           side of the extreme scenes' canvas, 1..4096 (default 400)
   --scenes DIR       the extreme scenes (default: the source tree's chapter02_basic/scenes/extreme)
   --scene NAME       only this scene (figure_2_10 or an extreme scene's name); repeatable
+  --threads N        render each image on N threads, 1..256 (default 1, Listing 2-2 itself)
 )";
 
 int ParseInt(const std::string& option, const std::string& text, int low, int high) {
@@ -103,6 +106,8 @@ StudyOptions ParseOptions(int argc, char** argv) {
             options.scenes_dir = value();
         } else if (arg == "--scene") {
             options.only.push_back(value());
+        } else if (arg == "--threads") {
+            options.threads = ParseInt(arg, value(), 1, 256);
         } else {
             throw StudyError("unknown option '" + arg + "'");
         }
@@ -190,14 +195,15 @@ const Variant kStableDouble{Precision::double_, Quadratic::stable};
 const Variant kExact{Precision::exact, Quadratic::book};
 constexpr std::size_t kWrongListed = 8;
 
-double Milliseconds(const Variant& variant, const Scene& scene, Canvas& canvas) {
+double Milliseconds(const Variant& variant, const Scene& scene, Canvas& canvas, int threads) {
     const auto start = std::chrono::steady_clock::now();
-    RenderVariant(variant, scene, canvas);
+    RenderVariant(variant, scene, canvas, RenderControl{threads, nullptr, nullptr});
     const auto stop = std::chrono::steady_clock::now();
     return std::chrono::duration<double, std::milli>(stop - start).count();
 }
 
-SceneResult Measure(const StudyScene& study, int reps) {
+SceneResult Measure(const StudyScene& study, int reps, int threads, ProgressLine& progress,
+                    double done, double share) {
     SceneResult result{study, {}, {}};
     for (const Variant& variant : AllVariants())
         result.measurements.push_back(
@@ -213,9 +219,11 @@ SceneResult Measure(const StudyScene& study, int reps) {
                 continue;
             if (!m.image)
                 m.image.emplace(study.size, study.size);
-            const double t = Milliseconds(m.variant, study.scene, *m.image);
+            const double t = Milliseconds(m.variant, study.scene, *m.image, threads);
             if (rep >= 0)
                 ms[i].push_back(t);
+            progress.Update(done + share * (rep + 1 + double(i + 1) / result.measurements.size()) /
+                                       (reps + 1));
         }
     for (std::size_t i = 0; i < result.measurements.size(); i++) {
         Measurement& m = result.measurements[i];
@@ -781,6 +789,8 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
         command += " --size " + std::to_string(options.extreme_size);
     if (options.scenes_dir != StudyOptions{}.scenes_dir)
         command += " --scenes " + options.scenes_dir;
+    if (options.threads != 1)
+        command += " --threads " + std::to_string(options.threads);
     md << "Regenerate this page and its error maps with\n\n```sh\n" << command << "\n```\n\n";
     md << "The variants (`chapter02_basic --precision P --quadratic Q`):\n\n"
           "- float, double, long-double: the scalar type of CanvasToViewport through TraceRay "
@@ -880,8 +890,11 @@ int main(int argc, char** argv) {
         }
         const std::vector<StudyScene> scenes = LoadScenes(options);
         std::vector<SceneResult> results;
-        for (const StudyScene& scene : scenes) {
-            results.push_back(Measure(scene, options.reps));
+        ProgressLine progress(std::cerr, ProgressLine::StderrIsTerminal());
+        for (std::size_t k = 0; k < scenes.size(); ++k) {
+            results.push_back(Measure(scenes[k], options.reps, options.threads, progress,
+                                      double(k) / scenes.size(), 1.0 / scenes.size()));
+            progress.Clear();
             PrintTable(std::cout, results.back());
         }
         if (options.docs) {

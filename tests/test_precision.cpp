@@ -163,7 +163,7 @@ TEST_CASE("book in double: Listing 2-5 bit for bit as the demo computes it") {
     CHECK(nans > 100);
 }
 
-TEST_CASE("no fused multiply-add: -ffp-contract=off and no FMA target") {
+TEST_CASE("no fused multiply-add: -ffp-contract=off and no FMA instructions") {
 #if defined(__FMA__) || defined(__FMA4__)
     constexpr bool kFmaTarget = true;
 #else
