@@ -16,18 +16,24 @@ fail() { echo "FAIL: $*"; exit 1; }
 temporaries() { find . -maxdepth 1 -name '.cgfs-*' | wc -l; }
 now_ms() { date +%s%3N; }
 
-# A render of several seconds: 16384 x 16384, 268 million rays.
+# The largest canvas, for what must fail before any rendering; a render of a
+# second or so (long double, stable formula: slow rays); and a quick render
+# with a large write (8192 x 8192, 200 MB of PPM).
 big=(--size 16384x16384)
+slow=(--size 4096x4096 --precision long-double --quadratic stable)
+large=(--size 8192x8192)
 
 for sig in INT TERM HUP; do
     case $sig in INT) want=130 ;; TERM) want=143 ;; HUP) want=129 ;; esac
     for phase in render write; do
         printf 'old' >out.ppm
-        "$bin" "${big[@]}" -o out.ppm 2>err.txt &
-        pid=$!
         if [ "$phase" = render ]; then
-            sleep 0.5
+            "$bin" "${slow[@]}" -o out.ppm 2>err.txt &
+            pid=$!
+            sleep 0.3
         else
+            "$bin" "${large[@]}" -o out.ppm 2>err.txt &
+            pid=$!
             # The write has begun once the temporary holds bytes.
             for _ in $(seq 2000); do
                 t=$(find . -maxdepth 1 -name '.cgfs-*' -size +1k | head -1)
@@ -49,11 +55,11 @@ done
 
 # A render of more than a second shows one progress line on a terminal (here the
 # pseudo-terminal of script(1)), redrawn in place and cleared; none in a pipe.
-script -qec "'$bin' ${big[*]} --threads 1 -o progress.ppm" /dev/null >tty.txt
+script -qec "'$bin' ${slow[*]} --threads 1 -o progress.ppm" /dev/null >tty.txt
 grep -q $'\rrendering  *[0-9]*%  [0-9.]* s elapsed, about [0-9.]* s left' tty.txt ||
     fail "no progress line on a terminal: $(tr '\r' '\n' <tty.txt | head -3)"
 grep -q $'\r\033\[K' tty.txt || fail "the progress line was not cleared"
-"$bin" "${big[@]}" --threads 1 -o progress.ppm 2>pipe.txt
+"$bin" "${slow[@]}" --threads 1 -o progress.ppm 2>pipe.txt
 [ ! -s pipe.txt ] || fail "progress written to a pipe: $(head -c 200 pipe.txt)"
 rm -f progress.ppm
 echo "a long render shows progress on a terminal, and nothing in a pipe"

@@ -38,6 +38,14 @@ void InstallSignalHandlers() {
 
 int cgfs::Chapter02Main(int argc, char** argv) {
     InstallSignalHandlers();
-    return RunChapter02(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr,
-                        ShowWindow);
+    // Whatever RunChapter02 does not report itself is still one line and exit 1, never an abort.
+    try {
+        return RunChapter02(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr,
+                            ShowWindow);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "chapter02_basic: error: out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << "chapter02_basic: error: " << e.what() << "\n";
+    }
+    return 1;
 }

@@ -256,11 +256,11 @@ int ShowWindow(const Scene& scene, const Options& options) {
     try {
         WindowLoop loop(scene, options);
         return loop.Run();
-    } catch (const std::runtime_error& e) {
-        std::cerr << "chapter02_basic: error: " << e.what() << "\n";
     } catch (const std::bad_alloc&) {
         std::cerr << "chapter02_basic: error: " << OutOfMemoryMessage(options.Cw, options.Ch)
                   << "\n";
+    } catch (const std::exception& e) { // no display, or a render that failed
+        std::cerr << "chapter02_basic: error: " << e.what() << "\n";
     }
     return 1;
 }
