@@ -4,6 +4,14 @@ include(doctest)
 # `ctest -LE slow` while working). The sanitizer pass runs every case but the
 # cross-checks against the unfiltered exact image (their names say "unfiltered").
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+if(CGFS_TSAN)
+  # Under ThreadSanitizer only the threaded tests, in a binary of their own.
+  add_executable(chapter02_thread_tests main.cpp test_parallel_render.cpp)
+  target_link_libraries(chapter02_thread_tests PRIVATE chapter02 doctest::doctest)
+  target_compile_definitions(chapter02_thread_tests PRIVATE CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  doctest_discover_tests(chapter02_thread_tests)
+  return()
+endif()
 add_executable(chapter02_tests main.cpp ${test_sources})
 target_link_libraries(chapter02_tests PRIVATE chapter02 doctest::doctest PkgConfig::stb)
 target_compile_definitions(chapter02_tests PRIVATE

@@ -270,18 +270,6 @@ TEST_CASE("command line: write failures exit 1 with the path and the system's re
     }
 }
 
-TEST_CASE("command line: --threads N writes the same file for every N") {
-    const fs::path dir = FreshFolder("threads");
-    std::string first;
-    for (const char* n : {"1", "2", "3", "7", "256"}) {
-        const std::string out = (dir / (std::string(n) + ".ppm")).string();
-        REQUIRE(RunWith({"--size", "33x21", "--threads", n, "-o", out}).status == 0);
-        if (first.empty())
-            first = Slurp(out);
-        CHECK(Slurp(out) == first);
-    }
-}
-
 TEST_CASE("command line: leading zeros and '--'") {
     const fs::path dir = FreshFolder("zeros");
     const std::string out = (dir / "out.ppm").string();

@@ -1,6 +1,7 @@
 // --threads: the parallel path runs Listing 2-2's loop body over columns, and its
 // image is Render's, bit for bit, for every thread count; progress and cancel.
 
+#include "program/app.h"
 #include "program/progress.h"
 #include "program/scene_file.h"
 #include "render.h"
@@ -8,15 +9,25 @@
 #include "variants/variant.h"
 #include "variants/views.h"
 
+#include "fresh_folder.h"
+
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
 using namespace cgfs;
 
 namespace {
+
+std::string Slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 Scene Shipped(const std::string& name) {
     return LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/" + name + ".scene");
@@ -129,4 +140,18 @@ TEST_CASE("parallel render: every view is the same on 1, 2 and 7 threads") {
                 CHECK(stats.t_far == one_stats.t_far);
             }
         }
+}
+
+TEST_CASE("command line: --threads N writes the same file for every N") {
+    const auto dir = FreshFolder("threads");
+    std::string first;
+    for (const char* n : {"1", "2", "3", "7", "256"}) {
+        const std::string out = (dir / (std::string(n) + ".ppm")).string();
+        std::ostringstream o, e;
+        REQUIRE(RunChapter02({"--size", "33x21", "--threads", n, "-o", out}, o, e,
+                             [](const Scene&, const Options&) { return 1; }) == 0);
+        if (first.empty())
+            first = Slurp(out);
+        CHECK(Slurp(out) == first);
+    }
 }
