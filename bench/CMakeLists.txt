@@ -14,9 +14,10 @@ target_compile_definitions(accuracy_study PRIVATE
   CGFS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   CGFS_CXX_FLAGS="${cgfs_study_flags}")
 
-# Bad input exits 2 and a folder that cannot be written exits 1, before any measuring;
+# Bad input exits 2 and a folder that cannot be written exits 1, before any measuring
+# (not under ThreadSanitizer, which builds only the threaded tests);
 # a tiny full run writes the page and its error maps.
-if(CGFS_TESTS)
+if(CGFS_TESTS AND NOT CGFS_TSAN)
   set(study $<TARGET_FILE:accuracy_study>)
   add_test(NAME accuracy_study_bad_option
     COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^accuracy_study: error: unknown option '--bogus'$\"" ${study})

@@ -283,7 +283,7 @@ TEST_CASE("command line: leading zeros and '--'") {
     CHECK(dashed.err.empty());
 }
 
-TEST_CASE("command line: --view writes the view's pixels; error prints its count") {
+TEST_CASE("command line: --view writes the view's pixels, and error prints its count") {
     const fs::path dir = FreshFolder("view");
     const std::string scene = CGFS_SOURCE_DIR "/chapter02_basic/scenes/extreme/telephoto_1e8.scene";
     const std::string out = (dir / "error.ppm").string();

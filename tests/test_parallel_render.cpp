@@ -97,7 +97,7 @@ TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") 
                     std::bad_alloc);
 }
 
-TEST_CASE("progress line: after a second, in place, cleared; nothing off a terminal") {
+TEST_CASE("progress line: after a second, in place, cleared, and nothing off a terminal") {
     using namespace std::chrono_literals;
     const auto t0 = ProgressLine::Clock::now();
     {
