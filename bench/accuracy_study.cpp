@@ -5,6 +5,7 @@
 #include "image_file.h"
 #include "program/progress.h"
 #include "program/scene_file.h"
+#include "variants/exact_rational.h"
 #include "variants/exact_render.h"
 #include "variants/variant.h"
 
@@ -124,7 +125,23 @@ struct StudyScene {
     std::string header; // the file's leading comment: what it stresses, what to look for
     Scene scene;
     int size;
+    std::optional<SceneDecimals> decimals; // the file's numbers as written; none built in
+    const SceneDecimals* Written() const { return decimals ? &*decimals : nullptr; }
 };
+
+std::string HeaderComment(const fs::path& path);
+
+// A scene file, its doubles and its numbers as written.
+StudyScene LoadStudyScene(const fs::path& file, int size) {
+    ScenePlaces places;
+    const Scene scene = LoadSceneFile(file.string(), &places);
+    return {file.stem().string(),
+            "chapter02_basic/scenes/extreme/" + file.filename().string(),
+            HeaderComment(file),
+            scene,
+            size,
+            DecimalsOf(places)};
+}
 
 // The leading '#' lines of a scene file, without the '#'.
 std::string HeaderComment(const fs::path& path) {
@@ -141,7 +158,7 @@ std::vector<StudyScene> LoadScenes(const StudyOptions& options) {
     std::vector<StudyScene> scenes;
     scenes.push_back({"figure_2_10", "chapter02_basic/scene.h",
                       "The scene of Figure 2-10, built in: the book's image, Figure 2-11.\n",
-                      Figure2_10Scene(), options.default_size});
+                      Figure2_10Scene(), options.default_size, std::nullopt});
     std::error_code error;
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(options.scenes_dir, error))
@@ -153,9 +170,7 @@ std::vector<StudyScene> LoadScenes(const StudyOptions& options) {
         throw StudyError(options.scenes_dir + ": no .scene files");
     std::sort(files.begin(), files.end());
     for (const fs::path& file : files)
-        scenes.push_back({file.stem().string(),
-                          "chapter02_basic/scenes/extreme/" + file.filename().string(),
-                          HeaderComment(file), LoadSceneFile(file.string()), options.extreme_size});
+        scenes.push_back(LoadStudyScene(file, options.extreme_size));
     if (!options.only.empty()) {
         for (const std::string& name : options.only)
             if (std::none_of(scenes.begin(), scenes.end(),
@@ -174,14 +189,30 @@ struct Measurement {
     std::optional<std::string> refused; // CheckRange's message
     double median_ms = 0, fastest_ms = 0, mrays_per_s = 0;
     long differing = 0;
+    // Of those, the pixels where the exact image of the numbers the variant computes with
+    // already differs from that of the scene as written; the rest are the arithmetic's.
+    long input_rounding = 0;
+    long Arithmetic() const { return differing - input_rounding; }
     std::vector<std::pair<int, int>> wrong; // canvas coordinates of the first few wrong pixels
     std::optional<Canvas> image;
 };
+
+const Variant kBookDouble{Precision::double_, Quadratic::book};
+const Variant kStableDouble{Precision::double_, Quadratic::stable};
+const Variant kExact{Precision::exact, Quadratic::book};
 
 struct SceneResult {
     StudyScene scene;
     std::vector<Measurement> measurements; // in AllVariants() order
     ExactStats exact_stats;
+    // The exact images: of the scene as written, of its doubles, of those rounded to float.
+    std::optional<Canvas> exact, exact_of_doubles, exact_of_floats;
+    // The exact image of the numbers the variant computes with.
+    const Canvas& UsedExact(const Variant& variant) const {
+        return variant == kExact                        ? *exact
+               : variant.precision == Precision::float_ ? *exact_of_floats
+                                                        : *exact_of_doubles;
+    }
     const Measurement& Of(const Variant& variant) const {
         for (const Measurement& m : measurements)
             if (m.variant == variant)
@@ -190,24 +221,50 @@ struct SceneResult {
     }
 };
 
-const Variant kBookDouble{Precision::double_, Quadratic::book};
-const Variant kStableDouble{Precision::double_, Quadratic::stable};
-const Variant kExact{Precision::exact, Quadratic::book};
 constexpr std::size_t kWrongListed = 8;
 
-double Milliseconds(const Variant& variant, const Scene& scene, Canvas& canvas, int threads) {
+double Milliseconds(const Variant& variant, const StudyScene& study, Canvas& canvas, int threads) {
     const auto start = std::chrono::steady_clock::now();
-    RenderVariant(variant, scene, canvas, RenderControl{threads, nullptr, nullptr});
+    RenderVariant(variant, study.scene, canvas, RenderControl{threads, nullptr, nullptr},
+                  study.Written());
     const auto stop = std::chrono::steady_clock::now();
     return std::chrono::duration<double, std::milli>(stop - start).count();
 }
 
+// The scene with every number rounded to float, as the float variants compute with it.
+Scene RoundedToFloat(Scene scene) {
+    const auto to_float = [](double& v) { v = static_cast<double>(static_cast<float>(v)); };
+    to_float(scene.Vw);
+    to_float(scene.Vh);
+    to_float(scene.d);
+    for (Sphere& s : scene.spheres) {
+        for (int k = 0; k < 3; ++k)
+            to_float(s.center[k]);
+        to_float(s.radius);
+    }
+    return scene;
+}
+
+// The exact images each variant is judged by: the scene as written, and the numbers the
+// variant uses (the doubles; for float, those rounded to float), which the split needs.
+void RenderExactImages(SceneResult& result) {
+    const StudyScene& study = result.scene;
+    result.exact.emplace(study.size, study.size);
+    RenderExact(study.scene, *result.exact, &result.exact_stats, {}, study.Written());
+    result.exact_of_doubles.emplace(study.size, study.size);
+    RenderExact(study.scene, *result.exact_of_doubles);
+    if (!CheckRange({Precision::float_, Quadratic::book}, study.scene)) {
+        result.exact_of_floats.emplace(study.size, study.size);
+        RenderExact(RoundedToFloat(study.scene), *result.exact_of_floats);
+    }
+}
+
 SceneResult Measure(const StudyScene& study, int reps, int threads, ProgressLine& progress,
                     double done, double share) {
-    SceneResult result{study, {}, {}};
+    SceneResult result{study, {}, {}, {}, {}, {}};
     for (const Variant& variant : AllVariants())
         result.measurements.push_back(
-            {variant, CheckRange(variant, study.scene), 0, 0, 0, 0, {}, {}});
+            {variant, CheckRange(variant, study.scene), 0, 0, 0, 0, 0, {}, {}});
 
     // One warm-up each, then the variants take turns, so that the machine's other load
     // falls on all of them alike and their ratios stay fair.
@@ -219,7 +276,7 @@ SceneResult Measure(const StudyScene& study, int reps, int threads, ProgressLine
                 continue;
             if (!m.image)
                 m.image.emplace(study.size, study.size);
-            const double t = Milliseconds(m.variant, study.scene, *m.image, threads);
+            const double t = Milliseconds(m.variant, study, *m.image, threads);
             if (rep >= 0)
                 ms[i].push_back(t);
             progress.Update(done + share * (rep + 1 + double(i + 1) / result.measurements.size()) /
@@ -235,16 +292,20 @@ SceneResult Measure(const StudyScene& study, int reps, int threads, ProgressLine
         m.mrays_per_s = double(study.size) * study.size / (m.median_ms * 1e3);
     }
 
-    Canvas exact(study.size, study.size);
-    RenderExact(study.scene, exact, &result.exact_stats);
+    RenderExactImages(result);
+    const Canvas& exact = *result.exact;
     for (Measurement& m : result.measurements) {
         if (!m.image)
             continue;
+        const Canvas& used_exact = result.UsedExact(m.variant);
         for (int Sy = 0; Sy < study.size; Sy++)
-            for (int Sx = 0; Sx < study.size; Sx++)
-                if (!(m.image->At(Sx, Sy) == exact.At(Sx, Sy)) &&
-                    m.differing++ < long(kWrongListed))
+            for (int Sx = 0; Sx < study.size; Sx++) {
+                if (m.image->At(Sx, Sy) == exact.At(Sx, Sy))
+                    continue;
+                m.input_rounding += !(used_exact.At(Sx, Sy) == exact.At(Sx, Sy));
+                if (m.differing++ < long(kWrongListed))
                     m.wrong.push_back({CanvasX(study.size, Sx), CanvasY(study.size, Sy)});
+            }
     }
     std::fprintf(stderr, "  measured %s\n", study.name.c_str());
     return result;
@@ -259,14 +320,15 @@ struct NearestTie {
     std::string what; // "sphere 2 at $t = 1$", "sphere 1 tangent"
 };
 
-NearestTie Nearest(const Scene& scene, int Cw, int Ch, int x, int y) {
-    const mpq_class D[3] = {mpq_class(x) * scene.Vw / Cw, mpq_class(y) * scene.Vh / Ch, scene.d};
+// Of the scene as written, which the exact image renders.
+NearestTie Nearest(const StudyScene& study, int x, int y) {
+    const ExactNumbers n = NumbersOf(study.scene, study.Written());
+    const int Cw = study.size, Ch = study.size;
+    const mpq_class D[3] = {mpq_class(x) * n.Vw / Cw, mpq_class(y) * n.Vh / Ch, n.d};
     NearestTie nearest;
-    for (std::size_t i = 0; i < scene.spheres.size(); i++) {
-        const Sphere& s = scene.spheres[i];
-        const mpq_class CO[3] = {-mpq_class(s.center.x), -mpq_class(s.center.y),
-                                 -mpq_class(s.center.z)};
-        const mpq_class r = s.radius;
+    for (std::size_t i = 0; i < n.spheres.size(); i++) {
+        const auto& [Cx, Cy, Cz, r] = n.spheres[i];
+        const mpq_class CO[3] = {-Cx, -Cy, -Cz};
         const mpq_class a = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
         const mpq_class b = 2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]);
         const mpq_class c = CO[0] * CO[0] + CO[1] * CO[1] + CO[2] * CO[2] - r * r;
@@ -321,9 +383,14 @@ std::string ErrorMapPath(const std::string& scene, const Variant& variant) {
     return "images/error_" + scene + "_" + FileName(variant) + ".png";
 }
 
+// The marks of the error maps: a pixel the arithmetic gets wrong, and one the input's
+// rounding does (the exact image of the variant's own numbers is wrong there too).
+constexpr Color kArithmetic{255, 0, 255}, kInputRounding{255, 140, 0};
+
 // The variant's image faded toward white, each pixel that differs from exact marked by a
-// magenta square 5 pixels wide, so that a single one still shows when the page shrinks it.
-Canvas ErrorMap(const Canvas& image, const Canvas& exact) {
+// square 5 pixels wide in its cause's color, so that a single one still shows when the page
+// shrinks it; input rounding is drawn last, on top.
+Canvas ErrorMap(const Canvas& image, const Canvas& exact, const Canvas& used_exact) {
     const int Cw = image.Cw(), Ch = image.Ch();
     Canvas map(Cw, Ch);
     const auto fade = [](std::uint8_t v) { return std::uint8_t(v / 3 + 170); };
@@ -332,12 +399,15 @@ Canvas ErrorMap(const Canvas& image, const Canvas& exact) {
             const Color c = image.At(Sx, Sy);
             map.PutPixel(Sx - Cw / 2, Ch - Ch / 2 - 1 - Sy, {fade(c.r), fade(c.g), fade(c.b)});
         }
-    for (int Sy = 0; Sy < Ch; Sy++)
-        for (int Sx = 0; Sx < Cw; Sx++)
-            if (!(image.At(Sx, Sy) == exact.At(Sx, Sy)))
-                for (int dy = -2; dy <= 2; dy++)
-                    for (int dx = -2; dx <= 2; dx++) // PutPixel ignores what falls off the canvas
-                        map.PutPixel(Sx + dx - Cw / 2, Ch - Ch / 2 - 1 - (Sy + dy), {255, 0, 255});
+    for (const bool input : {false, true})
+        for (int Sy = 0; Sy < Ch; Sy++)
+            for (int Sx = 0; Sx < Cw; Sx++)
+                if (!(image.At(Sx, Sy) == exact.At(Sx, Sy)) &&
+                    input == !(used_exact.At(Sx, Sy) == exact.At(Sx, Sy)))
+                    for (int dy = -2; dy <= 2; dy++)
+                        for (int dx = -2; dx <= 2; dx++) // PutPixel ignores what falls off
+                            map.PutPixel(Sx + dx - Cw / 2, Ch - Ch / 2 - 1 - (Sy + dy),
+                                         input ? kInputRounding : kArithmetic);
     return map;
 }
 
@@ -399,17 +469,19 @@ void SceneSection(std::ostream& md, const SceneResult& r, bool extreme) {
     for (std::string line; std::getline(header, line);)
         md << "> " << line << "\n";
     md << "\n| variant | ms per frame | fastest ms | Mrays/s | time / double/book | pixels "
-          "differing from exact | share |\n|---|---:|---:|---:|---:|---:|---:|\n";
+          "differing from exact | input rounding | arithmetic | share |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     const double base = r.Of(kBookDouble).median_ms;
     for (const Measurement& m : r.measurements) {
         if (m.refused) {
-            md << "| " << Name(m.variant) << " | refused | | | | refused | |\n";
+            md << "| " << Name(m.variant) << " | refused | | | | refused | | | |\n";
             continue;
         }
         md << "| " << Name(m.variant) << " | " << Format("%.3f", m.median_ms) << " | "
            << Format("%.3f", m.fastest_ms) << " | " << Format("%.2f", m.mrays_per_s) << " | "
            << Format("%.2fx", m.median_ms / base) << " | " << m.differing << " | "
-           << Share(m.differing, size) << " |\n";
+           << m.input_rounding << " | " << m.Arithmetic() << " | " << Share(m.differing, size)
+           << " |\n";
     }
     for (const Measurement& m : r.measurements)
         if (m.refused)
@@ -422,7 +494,7 @@ void SceneSection(std::ostream& md, const SceneResult& r, bool extreme) {
             md << "\n" << Name(m.variant) << " is wrong at canvas";
             for (std::size_t i = 0; i < m.wrong.size(); i++) {
                 const auto [x, y] = m.wrong[i];
-                const std::string ties = TieNote(Nearest(r.scene.scene, size, size, x, y));
+                const std::string ties = TieNote(Nearest(r.scene, x, y));
                 md << (i == 0 ? " " : ", ") << "(" << x << ", " << y << ")"
                    << (ties.empty() ? "" : " [" + ties + "]");
             }
@@ -430,7 +502,8 @@ void SceneSection(std::ostream& md, const SceneResult& r, bool extreme) {
         }
     if (extreme) {
         md << "\nError maps: each variant's image faded, its pixels that differ from the exact "
-              "image marked in magenta (5 x 5 squares); the last is the exact image itself.\n";
+              "image marked by 5 x 5 squares, magenta for the arithmetic and orange for the "
+              "input's rounding; the last is the exact image itself.\n";
         const std::size_t columns = 4;
         for (std::size_t row = 0; row < r.measurements.size(); row += columns) {
             const std::size_t end = std::min(row + columns, r.measurements.size());
@@ -481,6 +554,15 @@ struct Summary {
     std::vector<std::string> wrong_on, refuses;
 };
 
+// ", all input rounding", ", 3 of them input rounding", or nothing.
+std::string InputRoundingNote(const Measurement& m) {
+    if (m.input_rounding == 0)
+        return "";
+    return m.input_rounding == m.differing
+               ? ", all input rounding"
+               : ", " + std::to_string(m.input_rounding) + " of them input rounding";
+}
+
 Summary Summarize(const Variant& v, const std::vector<SceneResult>& results) {
     Summary s{v, 0, 0, 0, "", 0, "", {}, {}};
     std::vector<double> ratios;
@@ -499,7 +581,8 @@ Summary Summarize(const Variant& v, const std::vector<SceneResult>& results) {
         if (r.scene.name == "figure_2_10")
             s.cost_figure = ratio;
         if (m.differing > 0)
-            s.wrong_on.push_back(r.scene.name + " (" + std::to_string(m.differing) + ")");
+            s.wrong_on.push_back(r.scene.name + " (" + std::to_string(m.differing) +
+                                 InputRoundingNote(m) + ")");
         if (m.differing > s.worst) {
             s.worst = m.differing;
             s.worst_scene = r.scene.name;
@@ -677,14 +760,15 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
        << Plural(stable.worst, "pixel", "pixels") << " of any scene here, against double/book's "
        << book.worst << ". ";
     // The wrong pixels that SceneSection lists: those of scenes with at most kWrongListed.
-    long exact_ties = 0, near_ties = 0, listed = 0, total = 0;
+    long exact_ties = 0, near_ties = 0, listed = 0, total = 0, input = 0;
     for (const SceneResult& r : results) {
         const Measurement& m = r.Of(kStableDouble);
         total += m.differing;
+        input += m.input_rounding;
         if (std::size_t(m.differing) > kWrongListed)
             continue;
         for (const auto& [x, y] : m.wrong) {
-            const NearestTie tie = Nearest(r.scene.scene, r.scene.size, r.scene.size, x, y);
+            const NearestTie tie = Nearest(r.scene, x, y);
             listed++;
             exact_ties += tie.gap == 0;
             near_ties += tie.gap > 0 && tie.gap < kNearTie;
@@ -706,7 +790,13 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
            << " (closer than double's resolution, $2^{-52}$ relative)";
         if (neither > 0)
             md << " and " << neither << " neither";
-        md << ". A tie is a decision that any rounding makes by chance.\n";
+        md << ". A tie is a decision that any rounding makes by chance";
+        if (input > 0)
+            md << "; "
+               << (input == total ? "all"
+                                  : std::to_string(input) + " of the " + std::to_string(total))
+               << " are input rounding, where the exact image of its doubles is wrong too";
+        md << ".\n";
     }
     const CostComparison c = CompareCosts(results);
     long stable_wrong_where_exact_dearer = 0;
@@ -717,8 +807,8 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
     md << "- **exact** is right on every pixel by construction and costs " << Times(exact.cost)
        << " of double/book (geometric mean; " << Times(exact.cost_figure) << " on Figure 2-10, "
        << Times(exact.worst_cost) << " at worst, on " << exact.worst_cost_scene
-       << "): its filter decided all but " << settled << " of the " << pixels
-       << " pixels of this study in double, and GMP settled those. ";
+       << "): its floating-point stages decided all but " << settled << " of the " << pixels
+       << " pixels of this study, and GMP settled those. ";
     if (most_settled > 0 && most_settled_scene == exact.worst_cost_scene)
         md << "Its dearest scene is also the one where GMP settled the most pixels ("
            << most_settled << "). ";
@@ -764,6 +854,46 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
     md << ". long-double/stable is wrong on " << Join(lstable.wrong_on) << ".\n";
 }
 
+// The split of each count of the table above: input rounding + arithmetic.
+void InputRoundingAtAGlance(std::ostream& md, const std::vector<SceneResult>& results) {
+    md << "\n## Input rounding and arithmetic, at a glance\n\nEach count above as input "
+          "rounding + arithmetic:\n\n| scene |";
+    for (const Variant& v : AllVariants())
+        md << " " << Name(v) << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < AllVariants().size(); i++)
+        md << "---:|";
+    md << "\n";
+    for (const SceneResult& r : results) {
+        md << "| " << r.scene.name << " |";
+        for (const Measurement& m : r.measurements)
+            md << " "
+               << (m.refused
+                       ? std::string("refused")
+                       : std::to_string(m.input_rounding) + " + " + std::to_string(m.Arithmetic()))
+               << " |";
+        md << "\n";
+    }
+}
+
+// Which stage of the exact image settled how many pixels of each scene.
+void ExactStages(std::ostream& md, const std::vector<SceneResult>& results) {
+    md << "\n## How the exact image decides\n\nThe pixels of each exact image by the stage that "
+          "settled them ([docs/exact.md](exact.md), \"The staged decision\"): the double "
+          "filter's one pass over the spheres, the spheres one by one in double, "
+          "double-double, and GMP rationals for what none of them could prove.\n\n"
+          "| scene | pixels | one pass | sphere by sphere | double-double | GMP | "
+          "decided in floating point |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const SceneResult& r : results) {
+        const ExactStats& s = r.exact_stats;
+        const double decided = 100.0 * double(s.pixels - s.pixels_settled_exactly) /
+                               double(std::max<std::uint64_t>(s.pixels, 1));
+        md << "| " << r.scene.name << " | " << s.pixels << " | " << s.by_filter << " | "
+           << s.by_sifting << " | " << s.by_double_double << " | " << s.pixels_settled_exactly
+           << " | " << Format(decided == 100 ? "%.0f%%" : "%.3f%%", decided) << " |\n";
+    }
+}
+
 std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions& options) {
     const Machine machine = ThisMachine();
     std::ostringstream md;
@@ -779,8 +909,16 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
        << options.extreme_size << " x " << options.extreme_size
        << ". Each image is compared pixel for pixel with the exact image of the same size "
           "(`--precision exact`: every decision of Listing 2-4 mathematically true for the "
-          "scene's numbers). tests/test_accuracy_doc.cpp re-renders every count below and "
-          "fails when one no longer matches.\n\n";
+          "scene as written, its decimals taken exactly, not the doubles they round to). "
+          "tests/test_accuracy_doc.cpp re-renders every count below and fails when one no "
+          "longer matches.\n\n"
+          "A differing pixel has one of two causes. It is **input rounding** when the exact "
+          "image of the numbers the variant computes with (the parser's doubles; for float, "
+          "those doubles rounded to float) already differs there from the exact image of the "
+          "scene as written; otherwise it is **arithmetic**, the formula and the precision's "
+          "own rounding. Input rounding is what no arithmetic on the rounded numbers can "
+          "repair, not even exact arithmetic; arithmetic is what a better formula or a wider "
+          "type can.\n\n";
     // The command that made this page: the documented one, with any option it was run with.
     std::string command = kCommand;
     if (options.reps != StudyOptions{}.reps)
@@ -803,9 +941,10 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
           "Akenine-Moeller (Ray Tracing Gems, ch. 7), $4a(r^2 - \\lvert \\ell \\rvert^2)$, and the "
           "roots $q/a$ and $c/q$ ([`intersect_ray_sphere_stable.h`]"
           "(../chapter02_basic/variants/intersect_ray_sphere_stable.h)).\n"
-          "- exact: every decision of Listings 2-2 and 2-4 mathematically true for the scene's "
-          "doubles and the rational rays of E1..E3; a floating-point filter with a proven "
-          "bound, GMP rationals where it cannot decide ([docs/exact.md](exact.md)).\n\n";
+          "- exact: every decision of Listings 2-2 and 2-4 mathematically true for the scene "
+          "as written (each decimal exactly, digits over a power of ten) and the rational rays "
+          "of E1..E3; a floating-point filter whose proven bound covers the inputs' rounding "
+          "too, GMP rationals where it cannot decide ([docs/exact.md](exact.md)).\n\n";
     md << "- Machine: " << machine.cpu << ", " << machine.logical_cpus
        << " logical CPUs (from /proc/cpuinfo), shared with other work while measuring.\n"
        << "- Compiler: " << machine.compiler << ", build type " << CGFS_BUILD_TYPE << ", flags `"
@@ -832,6 +971,8 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
             md << " " << (m.refused ? std::string("refused") : std::to_string(m.differing)) << " |";
         md << "\n";
     }
+    InputRoundingAtAGlance(md, results);
+    ExactStages(md, results);
     md << "\n## The scenes\n\n";
     for (const SceneResult& r : results)
         SceneSection(md, r, r.scene.name != "figure_2_10");
@@ -865,12 +1006,13 @@ void WriteDocs(const fs::path& dir, const std::vector<SceneResult>& results,
     for (const SceneResult& r : results) {
         if (r.scene.name == "figure_2_10")
             continue;
-        const Canvas& exact = *r.Of(kExact).image;
+        const Canvas& exact = *r.exact;
         for (const Measurement& m : r.measurements) {
             if (!m.image)
                 continue;
             WriteImage((dir / ErrorMapPath(r.scene.name, m.variant)).string(),
-                       m.variant == kExact ? exact : ErrorMap(*m.image, exact));
+                       m.variant == kExact ? exact
+                                           : ErrorMap(*m.image, exact, r.UsedExact(m.variant)));
         }
     }
     WriteText(dir / "accuracy.md", Markdown(results, options));

@@ -36,9 +36,16 @@ struct Section {
     std::map<std::string, Count> counts; // by Name(variant)
 };
 
+// "input rounding + arithmetic", as the split table prints a count.
+struct Split {
+    std::optional<long> input, arithmetic; // empty: refused
+    int line;
+};
+
 struct Page {
     std::vector<Section> sections;                                   // "### scene, N x N" tables
     std::map<std::string, std::map<std::string, Count>> at_a_glance; // scene -> variant -> count
+    std::map<std::string, std::map<std::string, Split>> split;       // scene -> variant -> split
 };
 
 std::vector<std::string> Cells(const std::string& row) {
@@ -91,6 +98,16 @@ Count ParseCount(const std::string& cell, int line) {
     return {std::stol(cell), line};
 }
 
+Split ParseSplit(const std::string& cell, int line) {
+    if (cell == "refused")
+        return {std::nullopt, std::nullopt, line};
+    const std::size_t plus = cell.find(" + ");
+    REQUIRE_MESSAGE(plus != std::string::npos,
+                    "docs/accuracy.md:" << line << ": not 'input + arithmetic': '" << cell << "'");
+    return {ParseCount(cell.substr(0, plus), line).pixels,
+            ParseCount(cell.substr(plus + 3), line).pixels, line};
+}
+
 bool IsVariantName(const std::string& name) {
     for (const Variant& v : AllVariants())
         if (Name(v) == name)
@@ -103,15 +120,23 @@ Page ParsePage() {
     REQUIRE_MESSAGE(in, kDoc << " is missing; regenerate it (see bench/accuracy_study.cpp)");
     Page page;
     std::vector<std::string> glance_columns;
+    bool in_split = false; // inside "Input rounding and arithmetic, at a glance"
     std::size_t count_column = 0, columns = 0; // of the current section's table
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
         number++;
+        if (line.rfind("## ", 0) == 0)
+            in_split = line == "## Input rounding and arithmetic, at a glance";
         if (const auto heading = Heading(line)) {
             page.sections.push_back({heading->first, heading->second, {}});
         } else if (line.rfind("| scene |", 0) == 0) {
             glance_columns = Cells(line);
+        } else if (in_split && line.rfind("| ", 0) == 0 && line.rfind("|---", 0) != 0) {
+            const std::vector<std::string> cells = Cells(line);
+            REQUIRE(cells.size() == glance_columns.size());
+            for (std::size_t i = 1; i < cells.size(); i++)
+                page.split[cells[0]][glance_columns[i]] = ParseSplit(cells[i], number);
         } else if (const auto scene = GlanceScene(line)) {
             const std::vector<std::string> cells = Cells(line);
             REQUIRE(cells.size() == glance_columns.size());
@@ -133,10 +158,42 @@ Page ParsePage() {
     return page;
 }
 
-Scene SceneNamed(const std::string& name) {
+// A scene of the page, its doubles and (from a file) its numbers as written.
+struct PageScene {
+    Scene scene;
+    std::optional<SceneDecimals> decimals;
+    const SceneDecimals* Written() const { return decimals ? &*decimals : nullptr; }
+};
+PageScene SceneNamed(const std::string& name) {
     if (name == "figure_2_10")
-        return Figure2_10Scene();
-    return LoadSceneFile(kExtremeDir + "/" + name + ".scene");
+        return {Figure2_10Scene(), std::nullopt};
+    ScenePlaces places;
+    const Scene scene = LoadSceneFile(kExtremeDir + "/" + name + ".scene", &places);
+    return {scene, DecimalsOf(places)};
+}
+
+// The scene with every number rounded to float, as the float variants compute with it.
+Scene RoundedToFloat(Scene scene) {
+    const auto to_float = [](double& v) { v = static_cast<double>(static_cast<float>(v)); };
+    for (double* v : {&scene.Vw, &scene.Vh, &scene.d})
+        to_float(*v);
+    for (Sphere& s : scene.spheres) {
+        for (int k = 0; k < 3; ++k)
+            to_float(s.center[k]);
+        to_float(s.radius);
+    }
+    return scene;
+}
+
+// Of the pixels where image differs from exact, those where used (the exact image of the
+// numbers the variant computes with) differs from exact too: the input's rounding.
+long InputRounding(const Canvas& image, const Canvas& exact, const Canvas& used) {
+    long count = 0;
+    for (int Sy = 0; Sy < exact.Ch(); Sy++)
+        for (int Sx = 0; Sx < exact.Cw(); Sx++)
+            count +=
+                !(image.At(Sx, Sy) == exact.At(Sx, Sy)) && !(used.At(Sx, Sy) == exact.At(Sx, Sy));
+    return count;
 }
 
 std::string Show(const std::optional<long>& pixels) {
@@ -164,6 +221,8 @@ TEST_CASE("docs/accuracy.md covers every scene and every variant") {
             CHECK(section->counts.count(Name(v)) == 1);
             REQUIRE(page.at_a_glance.count(scene) == 1);
             CHECK(page.at_a_glance.at(scene).count(Name(v)) == 1);
+            REQUIRE(page.split.count(scene) == 1);
+            CHECK(page.split.at(scene).count(Name(v)) == 1);
         }
     }
     CHECK(page.sections.size() == expected.size());
@@ -176,24 +235,38 @@ TEST_SUITE("slow") {
         for (const Section& section : page.sections) {
             CAPTURE(section.scene);
             CAPTURE(section.size);
-            const Scene scene = SceneNamed(section.scene);
-            Canvas exact(section.size, section.size);
-            RenderExact(scene, exact);
+            const PageScene s = SceneNamed(section.scene);
+            const Scene& scene = s.scene;
+            Canvas exact(section.size, section.size), of_doubles(section.size, section.size),
+                of_floats(section.size, section.size);
+            RenderExact(scene, exact, nullptr, {}, s.Written());
+            RenderExact(scene, of_doubles);
+            if (!CheckRange({Precision::float_, Quadratic::book}, scene))
+                RenderExact(RoundedToFloat(scene), of_floats);
             for (const Variant& variant : AllVariants()) {
                 CAPTURE(Name(variant));
                 const auto row = section.counts.find(Name(variant));
                 REQUIRE(row != section.counts.end());
                 CAPTURE(row->second.line);
-                std::optional<long> now;
+                std::optional<long> now, input;
                 if (!CheckRange(variant, scene)) {
                     Canvas canvas(section.size, section.size);
-                    RenderVariant(variant, scene, canvas);
+                    RenderVariant(variant, scene, canvas, {}, s.Written());
                     now = DifferingPixels(canvas, exact);
+                    input = InputRounding(canvas, exact,
+                                          variant.precision == Precision::exact    ? exact
+                                          : variant.precision == Precision::float_ ? of_floats
+                                                                                   : of_doubles);
                 }
                 CHECK(Show(row->second.pixels) == Show(now));
-                // The table at a glance prints the same count.
+                // The table at a glance prints the same count, and the split adds up to it.
                 CHECK(Show(page.at_a_glance.at(section.scene).at(Name(variant)).pixels) ==
                       Show(now));
+                const Split& split = page.split.at(section.scene).at(Name(variant));
+                CAPTURE(split.line);
+                CHECK(Show(split.input) == Show(input));
+                if (now && input && split.arithmetic)
+                    CHECK(*split.arithmetic == *now - *input);
             }
         }
     }

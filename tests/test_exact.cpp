@@ -145,7 +145,7 @@ std::vector<Scene> SmallAdversarialScenes() {
 
 } // namespace
 
-TEST_CASE("exact: sign of p + u sqrt(A) + v sqrt(B)") {
+TEST_CASE("exact: sign of p + sigma sqrt(A) + tau sqrt(B)") {
     // sqrt(2) + sqrt(3) = 3.146... < sqrt(10) = 3.162...
     CHECK(SignPlusTwoSqrts(0, 1, 2, 1, 3) == 1);
     CHECK(SignPlusSqrt(0, -1, 10) == -1);
@@ -684,7 +684,9 @@ TEST_SUITE("slow") {
     TEST_CASE("exact: filtered equals unfiltered on hard scenes, 64 x 64") {
         for (double distance : {1e4, 1e6, 1e8}) {
             CAPTURE(distance);
-            CheckFilteredEqualsUnfiltered(Telephoto(distance), 64, 64);
+            ExactStats stats;
+            CheckFilteredEqualsUnfiltered(Telephoto(distance), 64, 64, &stats);
+            CHECK(stats.by_filter == stats.pixels); // Lagrange's form: the one pass decides all
         }
         CheckFilteredEqualsUnfiltered(Duplicates(), 64, 64);
         CheckFilteredEqualsUnfiltered(EqualDepth(), 64, 64);

@@ -77,15 +77,24 @@ struct BookQuadratic {
     mpq_class a, b, c;
     mpq_class At(const mpq_class& t) const { return a * t * t + b * t + c; }
 };
-BookQuadratic QuadraticOf(const Scene& scene, int Cw, int Ch, int x, int y, const Sphere& s) {
-    const mpq_class D[3] = {mpq_class(x) * mpq_class(scene.Vw) / Cw,
-                            mpq_class(y) * mpq_class(scene.Vh) / Ch, mpq_class(scene.d)};
-    const mpq_class CO[3] = {-mpq_class(s.center.x), -mpq_class(s.center.y),
-                             -mpq_class(s.center.z)};
-    const mpq_class r(s.radius);
+BookQuadratic QuadraticOf(const ExactNumbers& n, int Cw, int Ch, int x, int y, std::size_t i) {
+    const mpq_class D[3] = {mpq_class(x) * n.Vw / Cw, mpq_class(y) * n.Vh / Ch, n.d};
+    const auto& [Cx, Cy, Cz, r] = n.spheres[i];
+    const mpq_class CO[3] = {-Cx, -Cy, -Cz};
     return {D[0] * D[0] + D[1] * D[1] + D[2] * D[2],
             2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]),
             CO[0] * CO[0] + CO[1] * CO[1] + CO[2] * CO[2] - r * r};
+}
+BookQuadratic QuadraticOf(const Scene& scene, int Cw, int Ch, int x, int y, const Sphere& s) {
+    return QuadraticOf(NumbersOf(With({s}, scene.Vw, scene.Vh, scene.d)), Cw, Ch, x, y, 0);
+}
+
+// A scene file's numbers as written: what --precision exact renders from the file.
+ExactNumbers WrittenNumbers(const std::string& file) {
+    ScenePlaces places;
+    const Scene scene = LoadSceneFile(file, &places);
+    const SceneDecimals decimals = DecimalsOf(places);
+    return NumbersOf(scene, &decimals);
 }
 
 // Whether t is the smaller (s = -1) or larger (s = +1) root of q, of two distinct roots,
@@ -200,7 +209,6 @@ TEST_CASE("exact cost: the probe of a root whose formula cancels ends, rounded r
         CAPTURE(k);
         const double M = std::stod("1e" + std::to_string(k)),
                      m = std::stod("1e-" + std::to_string(k));
-        const Scene scene = Cancelling(M, m);
         const std::string file = (dir / ("cancel_" + std::to_string(k) + ".scene")).string();
         std::ofstream(file) << SceneText(M, m);
         REQUIRE(LoadSceneFile(file).spheres.size() == 1);
@@ -209,11 +217,13 @@ TEST_CASE("exact cost: the probe of a root whose formula cancels ends, rounded r
         const long double t = std::strtold(Value(run.out, "closest_t, rounded").c_str(), nullptr);
         CHECK(t > 1.9L);
         CHECK(t < 2.1L);
-        const BookQuadratic q = QuadraticOf(scene, 8, 8, 0, 0, scene.spheres[0]);
+        // The file's decimals, 10^30 exactly, not the double 1e30 (10^30 + 19884624838656).
+        const ExactNumbers written = WrittenNumbers(file);
+        const BookQuadratic q = QuadraticOf(written, 8, 8, 0, 0, 0);
         CheckRoot(q, -1, t);
         // The same root straight from the rationals: five comparisons settle all 64 bits.
         ExactRoot root;
-        REQUIRE(ExactScene(scene, 8, 8).Trace(0, 0, &root) == 0);
+        REQUIRE(ExactScene(written, 8, 8).Trace(0, 0, &root) == 0);
         int comparisons = 0;
         CHECK(RoundToLongDouble(root, &comparisons) == t);
         CHECK(comparisons <= 8);
@@ -245,9 +255,11 @@ TEST_CASE("exact cost: every variant's probe at the parser's extremes") {
             REQUIRE(run.status == 0);
             if (variant.precision == Precision::exact) {
                 const std::string value = Value(run.out, "closest_t, rounded");
-                if (value == "inf")
-                    continue; // a miss: checked by the exact tests elsewhere
-                const BookQuadratic q = QuadraticOf(scene, 8, 8, 0, 0, scene.spheres[0]);
+                const BookQuadratic q = QuadraticOf(WrittenNumbers(file), 8, 8, 0, 0, 0);
+                if (value == "inf") { // a miss: no root t >= 1 in 20000-bit floats either
+                    CHECK(NearestRoot(q) == 0);
+                    continue;
+                }
                 REQUIRE(NearestRoot(q) != 0);
                 CheckRoot(q, NearestRoot(q), std::strtold(value.c_str(), nullptr));
             } else {

@@ -508,7 +508,7 @@ TEST_CASE("probe: on every shipped scene, Listing 2-5's roots and Render's pixel
             CheckBookRoots<long double>(scene, Cw, Ch, x, y);
         });
     }
-    CHECK(scenes == 16);
+    CHECK(scenes == 18);
 }
 
 TEST_CASE("probe: exact V, a, b, c equal double's where double is exact") {

@@ -29,7 +29,7 @@ int FinishOutput(std::ostream& out, std::ostream& err) {
 
 // Where the scene number that CheckRange names was written: the first one, in
 // CheckRange's order (Vw, Vh, d, then each sphere's center and radius), that the
-// precision's range does not hold.
+// precision's range does not hold (a center coordinate only when it is too large).
 std::optional<ScenePlace> PlaceOutOfRange(const Variant& variant, const Scene& scene,
                                           const ScenePlaces& places) {
     const MagnitudeRange range = StatedRange(variant.precision);
@@ -42,7 +42,7 @@ std::optional<ScenePlace> PlaceOutOfRange(const Variant& variant, const Scene& s
         const Sphere& s = scene.spheres[i];
         const double values[] = {s.center.x, s.center.y, s.center.z, s.radius};
         for (std::size_t k = 0; k < 4; ++k)
-            if (!range.Holds(values[k]))
+            if (k < 3 ? !range.HoldsCenter(values[k]) : !range.Holds(values[k]))
                 return places.spheres[i][k];
     }
     return std::nullopt;
@@ -58,7 +58,8 @@ bool SameFile(const std::string& a, const std::string& b) {
 
 // Renders into a canvas allocated whole before the render and writes it to `output`,
 // whose temporary exists before the render so that an unwritable folder fails at once.
-int RenderToFile(const Options& options, const Scene& scene, std::ostream& err) {
+int RenderToFile(const Options& options, const Scene& scene, const SceneDecimals* decimals,
+                 std::ostream& err) {
     // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
         ImageFileWriter writer(*options.output);
@@ -68,7 +69,7 @@ int RenderToFile(const Options& options, const Scene& scene, std::ostream& err) 
         RenderControl control;
         control.threads = options.threads;
         control.progress = [&](double fraction) { progress.Update(fraction); };
-        RenderView(options.view, options.variant, scene, canvas, &stats, control);
+        RenderView(options.view, options.variant, scene, canvas, &stats, control, decimals);
         progress.Clear();
         writer.Write(canvas);
         writer.Commit();
@@ -127,11 +128,15 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
         err << ": error: " << *range_error << "\n";
         return 2;
     }
+    // The scene as written, for --precision exact: the file's decimals, not their doubles.
+    const std::optional<SceneDecimals> decimals =
+        options.scene_path ? std::optional(DecimalsOf(places)) : std::nullopt;
+    const SceneDecimals* written = decimals ? &*decimals : nullptr;
 
     if (options.probe) {
         try {
             PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
-                       options.probe->second, options.variant);
+                       options.probe->second, options.variant, written);
         } catch (const UsageError& e) { // off the canvas
             err << "chapter02_basic: error: " << e.what() << "\n";
             return 2;
@@ -146,7 +151,7 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
             << "' is the scene file being read; writing it would destroy the scene\n";
         return 2;
     }
-    return RenderToFile(options, scene, err);
+    return RenderToFile(options, scene, written, err);
 }
 
 } // namespace cgfs

@@ -181,7 +181,8 @@ Options:
   -o, --output FILE   write a .png or .ppm image and exit; no window
   --size WxH          canvas size in pixels, each side 1..16384 (default 600x600)
   --precision P       arithmetic of CanvasToViewport through TraceRay: float,
-                      double (default), long-double, or exact (the true image)
+                      double (default), long-double, or exact (the true image
+                      of the scene as written, each decimal taken exactly)
   --quadratic Q       roots of Listing 2-5: book (default, as printed) or
                       stable (no cancellation); not with exact
   --view V            what the picture shows (docs/views.md):

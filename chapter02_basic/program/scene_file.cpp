@@ -248,7 +248,8 @@ class Parser {
 };
 
 // A decimal number: optional sign, digits with an optional fraction, an
-// optional exponent; read to the nearest double by std::from_chars.
+// optional exponent; read to the nearest double by std::from_chars. Its text, which
+// ScenePlaces keeps, is the exact value (DecimalsOf).
 Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
     SkipSpace();
     const Position p = Here();
@@ -521,6 +522,21 @@ Scene ParseScene(std::string_view text, const std::string& filename, ScenePlaces
     if (places != nullptr)
         *places = {};
     return Parser(text, shown, places).Parse();
+}
+
+SceneDecimals DecimalsOf(const ScenePlaces& places) {
+    // Each text is one that ReadNumber accepted, so always a decimal.
+    const auto decimal = [](const ScenePlace& place) {
+        const std::optional<Decimal> value = ParseDecimal(place.text);
+        if (!value)
+            throw std::logic_error("not a decimal number: " + Quote(place.text));
+        return *value;
+    };
+    SceneDecimals decimals{decimal(places.Vw), decimal(places.Vh), decimal(places.d), {}};
+    for (const std::array<ScenePlace, 4>& sphere : places.spheres)
+        decimals.spheres.push_back(
+            {decimal(sphere[0]), decimal(sphere[1]), decimal(sphere[2]), decimal(sphere[3])});
+    return decimals;
 }
 
 Scene LoadSceneFile(const std::string& path, ScenePlaces* places) {

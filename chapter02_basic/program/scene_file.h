@@ -2,6 +2,7 @@
 // Scene files in the chapter's pseudoscene notation (docs/scenes.md).
 
 #include "scene.h"
+#include "variants/decimal.h"
 
 #include <array>
 #include <cstddef>
@@ -42,5 +43,9 @@ Scene ParseScene(std::string_view text, const std::string& filename, ScenePlaces
 
 // Reads and parses the file at `path`.
 Scene LoadSceneFile(const std::string& path, ScenePlaces* places = nullptr);
+
+// The numbers exactly as the places' texts write them, for --precision exact: the scene
+// as written, which the doubles of Scene only approximate (0.1 is not a double).
+SceneDecimals DecimalsOf(const ScenePlaces& places);
 
 } // namespace cgfs

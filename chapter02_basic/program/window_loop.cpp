@@ -44,8 +44,20 @@ class WindowLoop {
                 ? PrintableName(std::filesystem::path(*options.scene_path).filename().string())
                 : "Figure 2-10";
         strip_.rays = static_cast<long>(options.Cw) * options.Ch;
-        if (options.scene_path)
+        if (options.scene_path) {
             watch_.emplace(*options.scene_path);
+            // The decimals as written, for --precision exact, read with the scene they belong
+            // to; should the file have just turned bad, the scene RunChapter02 read stays.
+            try {
+                ScenePlaces places;
+                Scene read = LoadSceneFile(*options.scene_path, &places);
+                if (!CheckRange(variant_, read)) {
+                    scene_ = std::move(read);
+                    decimals_ = DecimalsOf(places);
+                }
+            } catch (const SceneError&) {
+            }
+        }
     }
     ~WindowLoop() { StopRender(); }
 
@@ -59,7 +71,7 @@ class WindowLoop {
     void ShowStrip();
     std::string ProbeText(int x, int y) const {
         std::ostringstream text;
-        PrintProbe(text, scene_, options_.Cw, options_.Ch, x, y, variant_);
+        PrintProbe(text, scene_, options_.Cw, options_.Ch, x, y, variant_, Decimals());
         return text.str();
     }
     // The canvas pixel under screen pixel (Sx, Sy), PutPixel's mapping backwards.
@@ -70,7 +82,10 @@ class WindowLoop {
         return std::pair{x, y};
     }
 
+    const SceneDecimals* Decimals() const { return decimals_ ? &*decimals_ : nullptr; }
+
     Scene scene_;
+    std::optional<SceneDecimals> decimals_; // the scene file's numbers as written
     const Options& options_;
     Variant variant_;
     View view_;
@@ -103,13 +118,14 @@ void WindowLoop::StartRender() {
     render_error_ = nullptr;
     render_start_ = std::chrono::steady_clock::now();
     rendering_ = true;
-    render_ = std::thread([this, scene = scene_] {
+    render_ = std::thread([this, scene = scene_, decimals = decimals_] {
         try {
             RenderControl control;
             control.threads = options_.threads;
             control.progress = [this](double f) { progress_ = f; };
             control.cancel = &cancel_;
-            RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control);
+            RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control,
+                       decimals ? &*decimals : nullptr);
         } catch (const RenderCancelled&) {
         } catch (...) {
             render_error_ = std::current_exception();
@@ -163,11 +179,13 @@ void WindowLoop::Reload() {
     if (!options_.scene_path)
         return;
     try {
-        Scene next = LoadSceneFile(*options_.scene_path);
+        ScenePlaces places;
+        Scene next = LoadSceneFile(*options_.scene_path, &places);
         if (const auto range_error = CheckRange(variant_, next))
             throw SceneError(PrintableName(*options_.scene_path) + ": error: " + *range_error);
         StopRender();
         scene_ = std::move(next);
+        decimals_ = DecimalsOf(places);
         strip_.error.clear();
         StartRender();
     } catch (const SceneError& e) {

@@ -43,23 +43,31 @@ int CertainSign(double v, double error) {
 // The error budget K of comparing two bounded values (docs/exact.md, "Comparing roots").
 constexpr double K = 1 + 0x1p-40;
 
+// The depths k of the lemma (docs/exact.md, "The quantities"): each input is a leaf of
+// depth 1, its double within u of its decimal; E1's D_x, D_y of depth 3.
+constexpr int kBeta = 7, kF1 = 11, kBetaMinusA = 10, kDisc = 16; // and a: 9
+
+// c, exact, is 0 or at least 2^-304 in magnitude, so that its double is normal and no
+// product with it underflows (docs/exact.md, "No underflow").
+bool CInRange(const mpq_class& c) {
+    return sgn(c) == 0 || abs(c) >= mpq_class(1, mpz_class(1) << 304);
+}
+
 } // namespace
 
 bool ExactFilter::Applies(const Scene& scene, int Cw, int Ch) {
-    if (std::fegetround() != FE_TONEAREST || Cw > (1 << 15) || Ch > (1 << 15))
-        return false;
-    if (!InRange(scene.Vw) || !InRange(scene.Vh) || !InRange(scene.d))
-        return false;
-    for (const Sphere& s : scene.spheres)
-        if (!InRange(s.center.x) || !InRange(s.center.y) || !InRange(s.center.z) ||
-            !InRange(s.radius))
-            return false;
-    return true;
+    return ExactFilter(scene, Cw, Ch).Applies();
 }
 
 ExactFilter::ExactFilter(const Scene& scene, int Cw, int Ch)
+    : ExactFilter(scene, NumbersOf(scene), Cw, Ch) {}
+
+ExactFilter::ExactFilter(const Scene& scene, const ExactNumbers& numbers, int Cw, int Ch)
     : Vw_(scene.Vw), Vh_(scene.Vh), d_(scene.d), Cw_(Cw), Ch_(Ch) {
-    for (const Sphere& s : scene.spheres) {
+    applies_ = std::fegetround() == FE_TONEAREST && Cw <= (1 << 15) && Ch <= (1 << 15) &&
+               InRange(scene.Vw) && InRange(scene.Vh) && InRange(scene.d);
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
         FilterSphere f;
         f.cx = s.center.x;
         f.cy = s.center.y;
@@ -68,17 +76,22 @@ ExactFilter::ExactFilter(const Scene& scene, int Cw, int Ch)
         f.abs_cy = std::fabs(f.cy);
         f.abs_cz = std::fabs(f.cz);
         f.r2 = s.radius * s.radius;
-        // c = <C, C> - r^2 once per sphere in rationals, truncated: within 2u of c, so
-        // a camera on or near the surface (c ~ 0) costs the bound nothing.
-        const mpq_class cx(f.cx), cy(f.cy), cz(f.cz), r(s.radius);
-        f.c = mpq_class(cx * cx + cy * cy + cz * cz - r * r).get_d();
+        // c = <C, C> - r^2 once per sphere in rationals from the numbers as written,
+        // truncated: within 2u of c, so a camera on or near the surface (c ~ 0) costs the
+        // bound nothing.
+        const auto& [cx, cy, cz, r] = numbers.spheres[i];
+        const mpq_class c = cx * cx + cy * cy + cz * cz - r * r;
+        f.c = c.get_d();
         f.abs_c = std::fabs(f.c);
         spheres_.push_back(f);
+        applies_ = applies_ && InRange(s.center.x) && InRange(s.center.y) && InRange(s.center.z) &&
+                   InRange(s.radius) && CInRange(c);
     }
 }
 
 ExactFilter::Ray ExactFilter::RayOf(int x, int y) const {
-    // E1..E3 as the book computes them, each within gamma_2 of the exact ray.
+    // E1..E3 as the book computes them, D_x and D_y within gamma_3 of the exact ray, D_z
+    // within u.
     Ray ray;
     ray.Dx = x * Vw_ / Cw_;
     ray.Dy = y * Vh_ / Ch_;
@@ -86,7 +99,7 @@ ExactFilter::Ray ExactFilter::RayOf(int x, int y) const {
     ray.abs_Dx = std::fabs(ray.Dx);
     ray.abs_Dy = std::fabs(ray.Dy);
     ray.abs_Dz = std::fabs(ray.Dz);
-    ray.a = (ray.Dx * ray.Dx + ray.Dy * ray.Dy) + ray.Dz * ray.Dz; // k = 7; its own magnitude
+    ray.a = (ray.Dx * ray.Dx + ray.Dy * ray.Dy) + ray.Dz * ray.Dz; // k = 9; its own magnitude
     return ray;
 }
 
@@ -96,29 +109,30 @@ struct Bounded {
     double value, error; // |value - exact| <= error
 };
 
-// A value and T, the same tree on absolute values: eps(k) T bounds its error (the lemma).
+// A value and M, the same tree on the leaves' absolute values: eps(k) M bounds its error
+// (the lemma).
 struct Term {
-    double value, T;
+    double value, M;
 };
 
-// beta = <C, D>, k = 5.
+// beta = <C, D>, k = 7.
 template <typename Sphere, typename Ray> Term BetaOf(const Sphere& f, const Ray& ray) {
     return {(f.cx * ray.Dx + f.cy * ray.Dy) + f.cz * ray.Dz,
             (f.abs_cx * ray.abs_Dx + f.abs_cy * ray.abs_Dy) + f.abs_cz * ray.abs_Dz};
 }
 
-// f(1) = a - 2 beta + c, k = 9 (c is a leaf of depth 2).
+// f(1) = a - 2 beta + c, k = 11 (c is a leaf of depth 2).
 template <typename Sphere, typename Ray>
 int SignF1(const Sphere& f, const Ray& ray, const Term& beta) {
-    return CertainSign((ray.a - 2 * beta.value) + f.c, eps(9) * ((ray.a + 2 * beta.T) + f.abs_c));
+    return CertainSign((ray.a - 2 * beta.value) + f.c, eps(kF1) * ((ray.a + 2 * beta.M) + f.abs_c));
 }
 
-// beta - a, k = 8: the vertex beta / a against t = 1.
+// beta - a, k = 10: the vertex beta / a against t = 1.
 template <typename Ray> int SignBetaMinusA(const Ray& ray, const Term& beta) {
-    return CertainSign(beta.value - ray.a, eps(8) * (beta.T + ray.a));
+    return CertainSign(beta.value - ray.a, eps(kBetaMinusA) * (beta.M + ray.a));
 }
 
-// disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 12.
+// disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 16.
 template <typename Sphere, typename Ray> Bounded LagrangeDisc(const Sphere& f, const Ray& ray) {
     const double X = f.cy * ray.Dz - f.cz * ray.Dy,
                  abs_X = f.abs_cy * ray.abs_Dz + f.abs_cz * ray.abs_Dy;
@@ -129,14 +143,14 @@ template <typename Sphere, typename Ray> Bounded LagrangeDisc(const Sphere& f, c
     const double ar2 = ray.a * f.r2;
     const double cross2 = (X * X + Y * Y) + Z * Z;
     const double abs_cross2 = (abs_X * abs_X + abs_Y * abs_Y) + abs_Z * abs_Z;
-    return {ar2 - cross2, eps(12) * (ar2 + abs_cross2)};
+    return {ar2 - cross2, eps(kDisc) * (ar2 + abs_cross2)};
 }
 
-// disc = beta^2 - a c first (k = 12, cheap); Lagrange's form when that is too close.
+// disc = beta^2 - a c first (k = 16, cheap); Lagrange's form when that is too close.
 template <typename Sphere, typename Ray>
 int SignDisc(const Sphere& f, const Ray& ray, const Term& beta) {
     const int sdisc = CertainSign(beta.value * beta.value - ray.a * f.c,
-                                  eps(12) * (beta.T * beta.T + ray.a * f.abs_c));
+                                  eps(kDisc) * (beta.M * beta.M + ray.a * f.abs_c));
     if (sdisc != 0)
         return sdisc;
     const Bounded disc = LagrangeDisc(f, ray);
@@ -151,7 +165,7 @@ Bounded NumeratorOf(const Sphere& f, const Ray& ray, const Term& beta, int s) {
     // |sqrt(disc~) - sqrt(disc)| <= min(error / sqrt(disc~), sqrt(error)).
     const double sqrt_error = disc.value > disc.error ? disc.error / q : std::sqrt(disc.error);
     return {beta.value + s * q,
-            (eps(5) * beta.T + sqrt_error) + 3 * u * (std::fabs(beta.value) + q)};
+            (eps(kBeta) * beta.M + sqrt_error) + 3 * u * (std::fabs(beta.value) + q)};
 }
 
 } // namespace
@@ -159,12 +173,13 @@ Bounded NumeratorOf(const Sphere& f, const Ray& ray, const Term& beta, int s) {
 // The one pass keeps its own inline copy of the helpers' formulas: through them it ran about
 // a fifth slower on Figure 2-10. Sift, for the pixels it leaves undecided, uses the helpers.
 int ExactFilter::Trace(int x, int y) const {
-    // E1..E3 as the book computes them, each within gamma_2 of the exact ray.
+    // E1..E3 as the book computes them, D_x and D_y within gamma_3 of the exact ray.
     const double Dx = x * Vw_ / Cw_, Dy = y * Vh_ / Ch_, Dz = d_;
     const double abs_Dx = std::fabs(Dx), abs_Dy = std::fabs(Dy), abs_Dz = std::fabs(Dz);
-    const double a = (Dx * Dx + Dy * Dy) + Dz * Dz; // k = 7; its own magnitude
+    const double a = (Dx * Dx + Dy * Dy) + Dz * Dz; // k = 9; its own magnitude
 
-    // A sphere's nearest root t >= 1 as (beta + s sqrt(disc)) / a.
+    // A sphere's nearest root t >= 1 as (beta + s sqrt(disc)) / a: ExactScene::Consider's
+    // decision in floats with bounds, kept equal by "exact: filtered equals unfiltered ...".
     struct Candidate {
         int sphere;
         int s;
@@ -173,14 +188,14 @@ int ExactFilter::Trace(int x, int y) const {
         bool have_N;
     };
     auto disc_of = [&](const FilterSphere& f) -> Bounded {
-        // disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 12.
+        // disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 16.
         const double X = f.cy * Dz - f.cz * Dy, abs_X = f.abs_cy * abs_Dz + f.abs_cz * abs_Dy;
         const double Y = f.cz * Dx - f.cx * Dz, abs_Y = f.abs_cz * abs_Dx + f.abs_cx * abs_Dz;
         const double Z = f.cx * Dy - f.cy * Dx, abs_Z = f.abs_cx * abs_Dy + f.abs_cy * abs_Dx;
         const double ar2 = a * f.r2;
         const double cross2 = (X * X + Y * Y) + Z * Z;
         const double abs_cross2 = (abs_X * abs_X + abs_Y * abs_Y) + abs_Z * abs_Z;
-        return {ar2 - cross2, eps(12) * (ar2 + abs_cross2)};
+        return {ar2 - cross2, eps(kDisc) * (ar2 + abs_cross2)};
     };
     auto compute_N = [&](Candidate& cand) {
         const Bounded disc = disc_of(spheres_[static_cast<std::size_t>(cand.sphere)]);
@@ -188,30 +203,32 @@ int ExactFilter::Trace(int x, int y) const {
         // |sqrt(disc~) - sqrt(disc)| <= min(error / sqrt(disc~), sqrt(error)).
         const double sqrt_error = disc.value > disc.error ? disc.error / q : std::sqrt(disc.error);
         cand.N = cand.beta + cand.s * q;
-        cand.N_error = (eps(5) * cand.abs_beta + sqrt_error) + 3 * u * (std::fabs(cand.beta) + q);
+        cand.N_error =
+            (eps(kBeta) * cand.abs_beta + sqrt_error) + 3 * u * (std::fabs(cand.beta) + q);
         cand.have_N = true;
     };
 
     Candidate best{-1, 0, 0, 0, 0, 0, false};
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
         const FilterSphere& f = spheres_[i];
-        const double beta = (f.cx * Dx + f.cy * Dy) + f.cz * Dz; // k = 5
+        const double beta = (f.cx * Dx + f.cy * Dy) + f.cz * Dz; // k = 7
         const double abs_beta = (f.abs_cx * abs_Dx + f.abs_cy * abs_Dy) + f.abs_cz * abs_Dz;
-        // f(1) = a - 2 beta + c, k = 9 (c is a leaf of depth 2).
-        const int sf1 = CertainSign((a - 2 * beta) + f.c, eps(9) * ((a + 2 * abs_beta) + f.abs_c));
+        // f(1) = a - 2 beta + c, k = 11 (c is a leaf of depth 2).
+        const int sf1 =
+            CertainSign((a - 2 * beta) + f.c, eps(kF1) * ((a + 2 * abs_beta) + f.abs_c));
         if (sf1 == 0)
             return kUndecided;
         int s = +1; // f(1) < 0: t2 < 1 < t1
         if (sf1 > 0) {
-            // Both roots on one side of t = 1: beyond it when the vertex beta / a is, k = 8.
-            const int sbeta_a = CertainSign(beta - a, eps(8) * (abs_beta + a));
+            // Both roots on one side of t = 1: beyond it when the vertex beta / a is, k = 10.
+            const int sbeta_a = CertainSign(beta - a, eps(kBetaMinusA) * (abs_beta + a));
             if (sbeta_a == 0)
                 return kUndecided;
             if (sbeta_a < 0)
                 continue;
-            // disc = beta^2 - a c first (k = 12, cheap); Lagrange's form when that is too close.
-            int sdisc =
-                CertainSign(beta * beta - a * f.c, eps(12) * (abs_beta * abs_beta + a * f.abs_c));
+            // disc = beta^2 - a c first (k = 16, cheap); Lagrange's form when that is too close.
+            int sdisc = CertainSign(beta * beta - a * f.c,
+                                    eps(kDisc) * (abs_beta * abs_beta + a * f.abs_c));
             if (sdisc == 0) {
                 const Bounded disc = disc_of(f);
                 sdisc = CertainSign(disc.value, disc.error);

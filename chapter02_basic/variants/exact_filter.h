@@ -2,6 +2,7 @@
 // The floating-point filter of the exact image: each of TraceRay's decisions
 // in double with a proven error bound, or "undecided" (docs/exact.md, "The filter").
 
+#include "exact_rational.h"
 #include "exact_stages.h"
 #include "scene.h"
 
@@ -11,11 +12,16 @@ namespace cgfs {
 
 class ExactFilter {
   public:
-    // The filter's bound holds only when this is true (magnitudes, canvas size,
-    // rounding mode); otherwise every pixel must be settled exactly.
-    static bool Applies(const Scene& scene, int Cw, int Ch);
-
+    // The scene's doubles, each its number rounded to nearest (NumbersOf checks that), and
+    // its numbers, exact: the bound covers both the inputs' rounding and the arithmetic's.
+    ExactFilter(const Scene& scene, const ExactNumbers& numbers, int Cw, int Ch);
+    // The scene's doubles as its numbers.
     ExactFilter(const Scene& scene, int Cw, int Ch);
+
+    // The filter's bound holds only when this is true (magnitudes, canvas size, rounding
+    // mode); otherwise every pixel must be settled exactly. The second stage's as well.
+    bool Applies() const { return applies_; }
+    static bool Applies(const Scene& scene, int Cw, int Ch);
 
     static constexpr int kUndecided = -2;
     // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,
@@ -34,12 +40,13 @@ class ExactFilter {
     Ray RayOf(int x, int y) const;
     struct FilterSphere {
         double cx, cy, cz, abs_cx, abs_cy, abs_cz;
-        double r2;       // r * r
-        double c, abs_c; // <C, C> - r^2 rounded toward 0, and |c|
+        double r2;       // r * r, of the rounded r
+        double c, abs_c; // the exact <C, C> - r^2 rounded toward 0, and |c|
     };
     double Vw_, Vh_, d_;
     int Cw_, Ch_;
     std::vector<FilterSphere> spheres_;
+    bool applies_;
 };
 
 } // namespace cgfs

@@ -1,6 +1,8 @@
 #include "exact_rational.h"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -25,30 +27,31 @@ mpq_class Pow2(long k) {
 
 } // namespace
 
-int SignPlusSqrt(const mpq_class& p, int u, const mpq_class& A) {
+int SignPlusSqrt(const mpq_class& p, int sigma, const mpq_class& A) {
     const int sp = Sign(p);
-    if (u == 0 || Sign(A) == 0)
+    if (sigma == 0 || Sign(A) == 0)
         return sp;
-    if (sp == 0 || sp == u)
-        return u;
+    if (sp == 0 || sp == sigma)
+        return sigma;
     // Opposite signs: the larger magnitude wins, compared by squaring both.
     return sp * Sign(p * p - A);
 }
 
-int SignPlusTwoSqrts(const mpq_class& p, int u, const mpq_class& A, int v, const mpq_class& B) {
-    if (u == 0 || Sign(A) == 0)
-        return SignPlusSqrt(p, v, B);
-    if (v == 0 || Sign(B) == 0)
-        return SignPlusSqrt(p, u, A);
-    // w = u sqrt(A) + v sqrt(B): its sign, then p + w as in SignPlusSqrt.
-    const int sw = u == v ? u : u * Sign(A - B);
+int SignPlusTwoSqrts(const mpq_class& p, int sigma, const mpq_class& A, int tau,
+                     const mpq_class& B) {
+    if (sigma == 0 || Sign(A) == 0)
+        return SignPlusSqrt(p, tau, B);
+    if (tau == 0 || Sign(B) == 0)
+        return SignPlusSqrt(p, sigma, A);
+    // w = sigma sqrt(A) + tau sqrt(B): its sign, then p + w as in SignPlusSqrt.
+    const int sw = sigma == tau ? sigma : sigma * Sign(A - B);
     const int sp = Sign(p);
     if (sp == 0)
         return sw;
     if (sw == 0 || sw == sp)
         return sp;
-    // sign(p + w) = sp * sign(p^2 - w^2), w^2 = A + B + 2uv sqrt(AB).
-    return sp * SignPlusSqrt(p * p - A - B, -u * v, 4 * A * B);
+    // sign(p + w) = sp * sign(p^2 - w^2), w^2 = A + B + 2 sigma tau sqrt(AB).
+    return sp * SignPlusSqrt(p * p - A - B, -sigma * tau, 4 * A * B);
 }
 
 namespace {
@@ -177,20 +180,104 @@ void CheckExactScene(const Scene& scene) {
         throw std::invalid_argument("the exact image needs projection_plane_d > 0");
 }
 
-ExactScene::ExactScene(const Scene& scene, int Cw, int Ch) {
+mpq_class Rational(const Decimal& decimal) {
+    if (decimal.significand.empty())
+        return 0;
+    mpz_class power;
+    mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(std::labs(decimal.exponent)));
+    const mpz_class significand(decimal.significand, 10);
+    mpq_class q =
+        decimal.exponent >= 0 ? mpq_class(significand * power) : mpq_class(significand, power);
+    q.canonicalize();
+    return decimal.negative ? mpq_class(-q) : q;
+}
+
+double NearestDouble(const mpq_class& q) {
+    const double toward_zero = q.get_d(); // GMP truncates
+    if (q == toward_zero)
+        return toward_zero;
+    const double away =
+        std::nextafter(toward_zero, sgn(q) * std::numeric_limits<double>::infinity());
+    if (!std::isfinite(away))
+        return away;
+    const int nearer = sgn(mpq_class(abs(q - toward_zero) - abs(away - q)));
+    if (nearer != 0)
+        return nearer < 0 ? toward_zero : away;
+    // A tie: the even significand, whose last bit is 0.
+    int e = 0;
+    const double m = std::frexp(toward_zero, &e);
+    return std::fmod(std::ldexp(m, 53), 2) == 0 ? toward_zero : away;
+}
+
+namespace {
+
+// A decimal too large or too small for any finite nonzero double, or of too many digits to
+// hold: none is the decimal of a scene double, so its rational need not be made.
+bool BeyondDoubles(const Decimal& decimal) {
+    const long digits = static_cast<long>(decimal.significand.size());
+    return !decimal.significand.empty() &&
+           (digits + decimal.exponent > 330 || digits + decimal.exponent < -345 ||
+            digits > (1L << 24));
+}
+
+// The written value, after checking that the scene's double is its nearest.
+mpq_class Written(const Decimal& decimal, double v, const std::string& what) {
+    if (!BeyondDoubles(decimal)) {
+        mpq_class q = Rational(decimal);
+        if (NearestDouble(q) == v)
+            return q;
+    }
+    char shortest[32];
+    const auto end = std::to_chars(shortest, shortest + sizeof shortest, v).ptr;
+    throw std::invalid_argument("the scene's decimals are not its numbers: " + what + " " +
+                                std::string(shortest, end) + " is not its decimal rounded");
+}
+
+} // namespace
+
+ExactNumbers NumbersOf(const Scene& scene, const SceneDecimals* decimals) {
     CheckExactScene(scene);
+    if (decimals != nullptr && decimals->spheres.size() != scene.spheres.size())
+        throw std::invalid_argument("the scene's decimals are not its numbers: " +
+                                    std::to_string(decimals->spheres.size()) + " spheres, not " +
+                                    std::to_string(scene.spheres.size()));
+    const auto number = [&](double v, const Decimal* written, const std::string& what) {
+        return written != nullptr ? Written(*written, v, what) : mpq_class(v);
+    };
+    ExactNumbers numbers{number(scene.Vw, decimals ? &decimals->Vw : nullptr, "viewport_size Vw"),
+                         number(scene.Vh, decimals ? &decimals->Vh : nullptr, "viewport_size Vh"),
+                         number(scene.d, decimals ? &decimals->d : nullptr, "projection_plane_d"),
+                         {}};
+    static const char* const kNames[4] = {" center x", " center y", " center z", " radius"};
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
+        const double values[4] = {s.center.x, s.center.y, s.center.z, s.radius};
+        std::array<mpq_class, 4> sphere;
+        for (std::size_t k = 0; k < 4; ++k)
+            sphere[k] = number(values[k], decimals ? &decimals->spheres[i][k] : nullptr,
+                               "sphere " + std::to_string(i) + kNames[k]);
+        numbers.spheres.push_back(std::move(sphere));
+    }
+    return numbers;
+}
+
+ExactScene::ExactScene(const ExactNumbers& numbers, int Cw, int Ch) {
+    if (!(sgn(numbers.d) > 0))
+        throw std::invalid_argument("the exact image needs projection_plane_d > 0");
     if (Cw < 1 || Ch < 1)
         throw std::invalid_argument("canvas size must be at least 1 x 1");
-    Vw_over_Cw_ = mpq_class(scene.Vw) / Cw;
-    Vh_over_Ch_ = mpq_class(scene.Vh) / Ch;
-    d_ = scene.d;
-    for (const Sphere& sphere : scene.spheres) {
-        ExactSphere s{sphere.center.x, sphere.center.y, sphere.center.z, 0};
-        const mpq_class r(sphere.radius);
+    Vw_over_Cw_ = numbers.Vw / Cw;
+    Vh_over_Ch_ = numbers.Vh / Ch;
+    d_ = numbers.d;
+    for (const std::array<mpq_class, 4>& sphere : numbers.spheres) {
+        ExactSphere s{sphere[0], sphere[1], sphere[2], 0};
+        const mpq_class& r = sphere[3];
         s.c = s.cx * s.cx + s.cy * s.cy + s.cz * s.cz - r * r;
         spheres_.push_back(std::move(s));
     }
 }
+
+ExactScene::ExactScene(const Scene& scene, int Cw, int Ch) : ExactScene(NumbersOf(scene), Cw, Ch) {}
 
 ExactScene::Pixel ExactScene::PixelOf(int x, int y) const {
     // E1..E3 exactly; O = 0, so CO = -C and b = -2 <C, D> (beta = <C, D>).
@@ -207,6 +294,8 @@ void ExactScene::Consider(std::size_t i, const Pixel& p, int* chosen, ExactRoot*
     const int sf1 = Sign(p.a - 2 * beta + sphere.c);
     const int sbeta_a = Sign(beta - p.a); // the vertex beta / a against t_min
     mpq_class disc = beta * beta - p.a * sphere.c;
+    // Listing 2-4's t_min <= t in rationals; exact_filter.cpp and exact_double_double.cpp
+    // decide it again with error bounds, kept equal by "exact: filtered equals unfiltered ...".
     int s = 0; // which root is this sphere's nearest with t >= 1
     if (sf1 < 0)
         s = +1;

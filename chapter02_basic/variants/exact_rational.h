@@ -2,20 +2,23 @@
 // TraceRay's decisions made in GMP rationals, with no rounding anywhere
 // (docs/exact.md, "The decision procedure").
 
+#include "decimal.h"
 #include "exact_stages.h"
 #include "scene.h"
 
 #include <gmpxx.h>
 
+#include <array>
 #include <vector>
 
 namespace cgfs {
 
-// sign(p + u sqrt(A)) for A >= 0 and u in {-1, 0, 1}.
-int SignPlusSqrt(const mpq_class& p, int u, const mpq_class& A);
+// sign(p + sigma sqrt(A)) for A >= 0 and sigma in {-1, 0, 1}.
+int SignPlusSqrt(const mpq_class& p, int sigma, const mpq_class& A);
 
-// sign(p + u sqrt(A) + v sqrt(B)) for A, B >= 0 and u, v in {-1, 0, 1}.
-int SignPlusTwoSqrts(const mpq_class& p, int u, const mpq_class& A, int v, const mpq_class& B);
+// sign(p + sigma sqrt(A) + tau sqrt(B)) for A, B >= 0 and sigma, tau in {-1, 0, 1}.
+int SignPlusTwoSqrts(const mpq_class& p, int sigma, const mpq_class& A, int tau,
+                     const mpq_class& B);
 
 // A root of a t^2 - 2 beta t + c = 0 as t = (beta + s sqrt(disc)) / a, disc = beta^2 - a c:
 // s = +1 is Listing 2-4's t1, s = -1 its t2 (beta = -b/2, disc = (b^2 - 4ac)/4).
@@ -29,11 +32,30 @@ struct ExactRoot {
 // bound them (about five, never more than about 180), counted in *comparisons if given.
 long double RoundToLongDouble(const ExactRoot& root, int* comparisons = nullptr);
 
+// A decimal's value: its significand times or over a power of ten, exactly.
+mpq_class Rational(const Decimal& decimal);
+
+// The double nearest to q, ties to even: what std::from_chars reads a decimal as.
+double NearestDouble(const mpq_class& q);
+
+// The scene's numbers as exact rationals, in Scene's order (docs/exact.md, "The scene as
+// written"): the decimals as written when there are any, else the doubles themselves.
+struct ExactNumbers {
+    mpq_class Vw, Vh, d;
+    std::vector<std::array<mpq_class, 4>> spheres; // center x, y, z, then radius
+};
+
+// Throws std::invalid_argument as CheckExactScene does, and unless the decimals are those of
+// the scene: one set per sphere, each decimal's nearest double the scene's.
+ExactNumbers NumbersOf(const Scene& scene, const SceneDecimals* decimals = nullptr);
+
 // The scene's numbers and the canvas's ray steps Vw / Cw, Vh / Ch as rationals.
 class ExactScene {
   public:
-    // Throws std::invalid_argument for a non-finite value, d <= 0 (then a = 0 can
-    // happen) or a canvas smaller than 1 x 1.
+    // Throws std::invalid_argument for d <= 0 (then a = 0 can happen) or a canvas smaller
+    // than 1 x 1.
+    ExactScene(const ExactNumbers& numbers, int Cw, int Ch);
+    // The scene's doubles as its numbers; throws as NumbersOf does, too.
     ExactScene(const Scene& scene, int Cw, int Ch);
 
     // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,

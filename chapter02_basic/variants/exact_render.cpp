@@ -20,16 +20,18 @@ Color ColorOf(const Scene& scene, int sphere) {
                       : scene.spheres[static_cast<std::size_t>(sphere)].color;
 }
 
-// A sphere with the center and radius of an earlier one never wins Listing 2-4's
-// strict <, yet ties with it on every pixel, and ties go to GMP: leave it out.
-Scene WithoutRepeatedSpheres(const Scene& scene) {
-    Scene kept = scene;
-    kept.spheres.clear();
-    std::set<std::array<double, 4>> seen;
-    for (const Sphere& s : scene.spheres)
-        if (seen.insert({s.center.x, s.center.y, s.center.z, s.radius}).second)
-            kept.spheres.push_back(s);
-    return kept;
+// A sphere with the center and radius of an earlier one, as written, never wins Listing
+// 2-4's strict <, yet ties with it on every pixel, and ties go to GMP: leave it out.
+void LeaveOutRepeatedSpheres(Scene& scene, ExactNumbers& numbers) {
+    std::set<std::array<mpq_class, 4>> seen;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+        if (seen.insert(numbers.spheres[i]).second) {
+            scene.spheres[kept] = scene.spheres[i];
+            numbers.spheres[kept++] = numbers.spheres[i];
+        }
+    scene.spheres.resize(kept);
+    numbers.spheres.resize(kept);
 }
 
 } // namespace
@@ -37,11 +39,13 @@ Scene WithoutRepeatedSpheres(const Scene& scene) {
 // Listing 2-2's loops and PutPixel, the columns shared among threads, one tracer each;
 // the filter first, GMP only for what no stage decides.
 void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
-                 const RenderControl& control) {
-    const Scene scene = WithoutRepeatedSpheres(all_spheres);
+                 const RenderControl& control, const SceneDecimals* decimals) {
+    Scene scene = all_spheres;
+    ExactNumbers numbers = NumbersOf(scene, decimals);
+    LeaveOutRepeatedSpheres(scene, numbers);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     std::vector<ExactStagedTracer> tracers(static_cast<std::size_t>(std::max(1, control.threads)),
-                                           ExactStagedTracer(scene, Cw, Ch));
+                                           ExactStagedTracer(scene, numbers, Cw, Ch));
     ForEachColumn(Cw, control, [&](int worker, int x) {
         ExactStagedTracer& tracer = tracers[static_cast<std::size_t>(worker)];
         for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
@@ -52,20 +56,24 @@ void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
         for (const ExactStagedTracer& tracer : tracers) {
             stats->pixels += tracer.Stats().pixels;
             stats->pixels_settled_exactly += tracer.Stats().by_rationals;
+            stats->by_filter += tracer.Stats().by_filter;
+            stats->by_sifting += tracer.Stats().by_sifting;
+            stats->by_double_double += tracer.Stats().by_double_double;
         }
     }
 }
 
 // Listing 2-2's loops and PutPixel, every pixel settled in GMP.
-void RenderExactUnfiltered(const Scene& scene, Canvas& canvas) {
+void RenderExactUnfiltered(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
-    const ExactScene exact(scene, Cw, Ch);
+    const ExactScene exact(NumbersOf(scene, decimals), Cw, Ch);
     ForEachCanvasPixel(
         Cw, Ch, [&](int x, int y) { canvas.PutPixel(x, y, ColorOf(scene, exact.Trace(x, y))); });
 }
 
-ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y) {
-    const ExactScene exact(scene, Cw, Ch);
+ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y,
+                         const SceneDecimals* decimals) {
+    const ExactScene exact(NumbersOf(scene, decimals), Cw, Ch);
     ExactRoot root;
     ExactTrace trace;
     trace.sphere = exact.Trace(x, y, &root);

@@ -1,8 +1,9 @@
 #pragma once
 // The exact image (docs/exact.md): Listing 2-2 and 2-4 with every decision
-// mathematically true for the scene's doubles and the exact rays of E1..E3.
+// mathematically true for the scene as written and the exact rays of E1..E3.
 
 #include "canvas.h"
+#include "decimal.h"
 #include "render_control.h"
 #include "scene.h"
 
@@ -10,20 +11,25 @@
 
 namespace cgfs {
 
-// How often the floating-point filter could not decide a pixel.
+// How often the floating-point filter could not decide a pixel, and which stage
+// (docs/exact.md, "The staged decision") settled each of the others.
 struct ExactStats {
     std::uint64_t pixels = 0, pixels_settled_exactly = 0;
+    std::uint64_t by_filter = 0, by_sifting = 0, by_double_double = 0;
 };
 
-// The exact image: every decision true for the scene's doubles and the exact rays
+// The exact image: every decision true for the scene's numbers as written (`decimals`, as
+// the scene file has them; without them, the scene's doubles) and the exact rays
 // D = (C_x Vw / Cw, C_y Vh / Ch, d) as rationals, O = 0, t in [1, inf). A filter
 // with a proven error bound decides most pixels; GMP rationals settle the rest.
-// Throws std::invalid_argument for a scene with a non-finite value or d <= 0.
+// Throws std::invalid_argument for a scene with a non-finite value or d <= 0, or with
+// decimals that are not its own (NumbersOf).
 void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr,
-                 const RenderControl& control = {});
+                 const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
 
 // The same decisions, every one made in GMP rationals, no filter (for the cross-check).
-void RenderExactUnfiltered(const Scene& scene, Canvas& canvas);
+void RenderExactUnfiltered(const Scene& scene, Canvas& canvas,
+                           const SceneDecimals* decimals = nullptr);
 
 // One pixel: the index of the sphere TraceRay would truly choose (-1: background),
 // its t rounded to the nearest long double (inf when none), and the color.
@@ -33,6 +39,7 @@ struct ExactTrace {
     long double t = 0;
     Color color;
 };
-ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y);
+ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y,
+                         const SceneDecimals* decimals = nullptr);
 
 } // namespace cgfs

@@ -2,10 +2,13 @@
 
 namespace cgfs {
 
+ExactStagedTracer::ExactStagedTracer(const Scene& scene, const ExactNumbers& numbers, int Cw,
+                                     int Ch)
+    : spheres_(scene.spheres.size()), exact_(numbers, Cw, Ch), filter_(scene, numbers, Cw, Ch),
+      filtered_(filter_.Applies()), double_double_(scene, numbers, Cw, Ch) {}
+
 ExactStagedTracer::ExactStagedTracer(const Scene& scene, int Cw, int Ch)
-    : spheres_(scene.spheres.size()), exact_(scene, Cw, Ch),
-      filtered_(ExactFilter::Applies(scene, Cw, Ch)), filter_(scene, Cw, Ch),
-      double_double_(scene, Cw, Ch) {}
+    : ExactStagedTracer(scene, NumbersOf(scene), Cw, Ch) {}
 
 int ExactStagedTracer::Settle(int x, int y) {
     if (!filtered_) {

@@ -28,7 +28,10 @@ struct ExactStageStats {
 // One tracer for one thread: it keeps its scratch list and its counts between pixels.
 class ExactStagedTracer {
   public:
-    // Throws std::invalid_argument as ExactScene does.
+    // The scene's doubles and its numbers as written (NumbersOf); throws
+    // std::invalid_argument as ExactScene does.
+    ExactStagedTracer(const Scene& scene, const ExactNumbers& numbers, int Cw, int Ch);
+    // The scene's doubles as its numbers; throws as NumbersOf does, too.
     ExactStagedTracer(const Scene& scene, int Cw, int Ch);
 
     // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none. The filter's
@@ -49,8 +52,8 @@ class ExactStagedTracer {
     int Settle(int x, int y); // the later stages, for a pixel the one pass left undecided
     std::size_t spheres_;
     ExactScene exact_;
-    bool filtered_; // the floating-point stages' bounds are proven for this scene and canvas
     ExactFilter filter_;
+    bool filtered_; // the floating-point stages' bounds are proven for this scene and canvas
     ExactDoubleDouble double_double_;
     std::vector<Contender> contenders_;
     ExactStageStats stats_;

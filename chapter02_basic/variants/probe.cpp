@@ -164,6 +164,12 @@ std::string Num(const mpq_class& x, const mpq_class& y, const mpq_class& z) {
     return Triple(Num(x), Num(y), Num(z));
 }
 
+// A scene number as the exact image takes it: as its double where that is its value, else
+// as the rational the decimal writes (0.3 is 3/10).
+std::string Written(const mpq_class& q, double v) {
+    return q == v ? Num(v) : Num(q);
+}
+
 // A root below t_min, where RoundToLongDouble does not apply: 256-bit floats
 // through the cancellation-free pair q/a, c/q, then the C library's rounding.
 long double ApproximateRoot(const mpq_class& a, const mpq_class& b, const mpq_class& c,
@@ -192,12 +198,14 @@ long double ApproximateRoot(const mpq_class& a, const mpq_class& b, const mpq_cl
 }
 
 // --precision exact: the rays and coefficients as rationals, every decision exact.
-void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y) {
-    const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y);
+void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
+                     const SceneDecimals* decimals) {
+    const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y, decimals);
+    const ExactNumbers numbers = NumbersOf(scene, decimals);
     // Listing 2-3's and 2-5's lines in rationals, copied: "probe: exact V, a, b, c" checks them.
-    const mpq_class Vx = mpq_class(x) * mpq_class(scene.Vw) / Cw;
-    const mpq_class Vy = mpq_class(y) * mpq_class(scene.Vh) / Ch;
-    const mpq_class Vz = mpq_class(scene.d);
+    const mpq_class Vx = mpq_class(x) * numbers.Vw / Cw;
+    const mpq_class Vy = mpq_class(y) * numbers.Vh / Ch;
+    const mpq_class Vz = numbers.d;
     const long double inf = std::numeric_limits<long double>::infinity();
     Line(out, "variant", "exact");
     Line(out, "C_w", std::to_string(Cw));
@@ -206,9 +214,9 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
     Line(out, "C_y", std::to_string(y));
     Line(out, "S_x", std::to_string(ScreenX(Cw, x)));
     Line(out, "S_y", std::to_string(ScreenY(Ch, y)));
-    Line(out, "V_w", Num(scene.Vw));
-    Line(out, "V_h", Num(scene.Vh));
-    Line(out, "d", Num(scene.d));
+    Line(out, "V_w", Written(numbers.Vw, scene.Vw));
+    Line(out, "V_h", Written(numbers.Vh, scene.Vh));
+    Line(out, "d", Written(numbers.d, scene.d));
     Line(out, "O", "(0, 0, 0)");
     Line(out, "V_x = C_x * V_w / C_w", Num(Vx));
     Line(out, "V_y = C_y * V_h / C_h", Num(Vy));
@@ -221,14 +229,16 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
     std::optional<ExactRoot> closest;
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& sphere = scene.spheres[i];
-        const mpq_class COx = -mpq_class(sphere.center.x), COy = -mpq_class(sphere.center.y),
-                        COz = -mpq_class(sphere.center.z), r = sphere.radius;
+        const auto& [Cx, Cy, Cz, r] = numbers.spheres[i];
+        const mpq_class COx = -Cx, COy = -Cy, COz = -Cz;
         const mpq_class b = 2 * (COx * Vx + COy * Vy + COz * Vz);
         const mpq_class c = COx * COx + COy * COy + COz * COz - r * r;
         const mpq_class discriminant = b * b - 4 * a * c;
         Line(out, "sphere", std::to_string(i));
-        Line(out, "  center C", Num(sphere.center));
-        Line(out, "  radius r", Num(sphere.radius));
+        Line(out, "  center C",
+             Triple(Written(Cx, sphere.center.x), Written(Cy, sphere.center.y),
+                    Written(Cz, sphere.center.z)));
+        Line(out, "  radius r", Written(r, sphere.radius));
         Line(out, "  color", Num(sphere.color));
         Line(out, "  CO = O - C", Num(COx, COy, COz));
         Line(out, "  a = <D, D>", Num(a));
@@ -243,8 +253,8 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
         if (sign < 0)
             continue;
         // Which roots are >= t_min = 1: the exact image's own decision, for this sphere alone.
-        Scene alone = scene;
-        alone.spheres = {sphere};
+        ExactNumbers alone = numbers;
+        alone.spheres = {numbers.spheres[i]};
         ExactRoot nearest;
         const bool hit = ExactScene(alone, Cw, Ch).Trace(x, y, &nearest) == 0;
         const mpq_class beta = -b / 2, quarter = discriminant / 4;
@@ -286,10 +296,11 @@ void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
                      std::to_string(y_begin) + ".." + std::to_string(y_end - 1));
 }
 
-ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {
+ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
+                  const SceneDecimals* decimals) {
     if (variant.precision == Precision::exact) {
         CheckProbeCoordinates(Cw, Ch, x, y);
-        const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y);
+        const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y, decimals);
         return ProbeResult{
             x, y, trace.sphere,
             trace.sphere < 0 ? std::numeric_limits<long double>::infinity() : trace.t, trace.color};
@@ -323,10 +334,10 @@ std::string ProbeSummary(const ProbeResult& r, const Variant& variant) {
 }
 
 void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
-                const Variant& variant) {
+                const Variant& variant, const SceneDecimals* decimals) {
     if (variant.precision == Precision::exact) {
         CheckProbeCoordinates(Cw, Ch, x, y);
-        return PrintExactProbe(out, scene, Cw, Ch, x, y);
+        return PrintExactProbe(out, scene, Cw, Ch, x, y, decimals);
     }
     WithFormula(
         variant, [&]<typename T, auto Intersect, auto Discriminant>() {

@@ -4,6 +4,7 @@
 
 #include "canvas.h"
 #include "canvas_to_viewport.h"
+#include "decimal.h"
 #include "program/command_line.h"
 #include "quadratic_coefficients.h"
 #include "scene.h"
@@ -98,8 +99,10 @@ struct ProbeResult {
     Color color;
 };
 
-// The variant's choice for canvas pixel (x, y); throws UsageError off the canvas.
-ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant);
+// The variant's choice for canvas pixel (x, y); throws UsageError off the canvas. exact
+// takes the scene as `decimals` write it, as RenderVariant does.
+ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
+                  const SceneDecimals* decimals = nullptr);
 
 // "C = (0, -150): sphere 0, t = 2.1176470588235294" or "C = (0, 299): background",
 // t with the digits that round-trip in the variant's precision.
@@ -108,7 +111,8 @@ std::string ProbeSummary(const ProbeResult& result, const Variant& variant);
 // Prints the probe of canvas pixel (x, y) (the book's centered coordinates)
 // of a Cw x Ch canvas, computed with the variant's arithmetic; one named value
 // a line. Throws UsageError, before printing anything, when (x, y) is off the canvas.
+// exact takes the scene as `decimals` write it, as RenderVariant does.
 void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
-                const Variant& variant);
+                const Variant& variant, const SceneDecimals* decimals = nullptr);
 
 } // namespace cgfs

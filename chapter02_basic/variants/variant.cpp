@@ -45,7 +45,10 @@ std::string RangeText(const MagnitudeRange& range) {
 struct Value {
     std::string name;
     double v;
-    bool positive; // radius, Vw, Vh, d must be > 0; a center coordinate may be 0
+    bool positive; // radius, Vw, Vh, d must be > 0; a center coordinate may be 0, or tiny
+    bool Within(const MagnitudeRange& range) const {
+        return positive ? range.Holds(v) : range.HoldsCenter(v);
+    }
 };
 
 std::vector<Value> SceneValues(const Scene& scene) {
@@ -66,7 +69,7 @@ std::vector<Value> SceneValues(const Scene& scene) {
 bool Holds(Precision precision, const std::vector<Value>& values) {
     const MagnitudeRange range = StatedRange(precision);
     for (const Value& value : values)
-        if (!range.Holds(value.v))
+        if (!value.Within(range))
             return false;
     return true;
 }
@@ -135,7 +138,7 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
     }
     const MagnitudeRange range = StatedRange(variant.precision);
     for (const Value& value : values) {
-        if (range.Holds(value.v))
+        if (value.Within(range))
             continue;
         std::string message = value.name + " " + Shortest(value.v) +
                               " is outside the range of --precision " + Name(variant.precision) +
@@ -150,7 +153,7 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
 }
 
 void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
-                   const RenderControl& control) {
+                   const RenderControl& control, const SceneDecimals* decimals) {
     switch (variant.precision) {
     case Precision::float_:
         return RenderWith<float>(variant.quadratic, scene, canvas, control);
@@ -159,7 +162,7 @@ void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
     case Precision::long_double:
         return RenderWith<long double>(variant.quadratic, scene, canvas, control);
     case Precision::exact:
-        return RenderExact(scene, canvas, nullptr, control);
+        return RenderExact(scene, canvas, nullptr, control, decimals);
     }
 }
 

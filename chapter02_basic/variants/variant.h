@@ -3,6 +3,7 @@
 // through TraceRay, and the formula for the roots (docs/precision.md).
 
 #include "canvas.h"
+#include "decimal.h"
 #include "render_control.h"
 #include "scene.h"
 
@@ -33,12 +34,14 @@ std::optional<Quadratic> ParseQuadratic(const std::string& text);
 // Every variant, double/book first, in the accuracy study's order (the window has its own).
 const std::vector<Variant>& AllVariants();
 
-// The magnitudes a precision handles without overflow or underflow in the ray
-// math, for any canvas up to 16384 x 16384 (derived in docs/precision.md): every
-// scene number (center coordinates, radii, Vw, Vh, d) is 0 or has |v| in [min, max].
+// The magnitudes a precision handles without overflow or harmful underflow in the ray
+// math, for any canvas up to 16384 x 16384 (derived in docs/precision.md): radii, Vw, Vh
+// and d have |v| in [min, max]; a center coordinate is at most max in magnitude, since
+// below min it is too small to matter against the other terms of every sum it enters.
 struct MagnitudeRange {
     double min, max;
     bool Holds(double v) const { return v == 0 || (min <= std::abs(v) && std::abs(v) <= max); }
+    bool HoldsCenter(double v) const { return std::abs(v) <= max; }
 };
 
 // The bounds that follow from the type's limits: min^4 / 2^26 and 32 max^4 stay normal.
@@ -54,8 +57,9 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
 // Listing 2-2 with the variant's arithmetic. Outside CheckRange the image may be
 // wrong, but nothing crashes.
 // With control, on control.threads threads, with progress and cancel; the image is
-// the same for every thread count.
+// the same for every thread count. exact renders the scene as `decimals` write it (the
+// scene file's numbers; without them, its doubles); the others take the doubles.
 void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
-                   const RenderControl& control = {});
+                   const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
 
 } // namespace cgfs

@@ -173,11 +173,11 @@ struct ExactQuadratic {
 };
 
 void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                     const RenderControl& control) {
-    CheckExactScene(scene);
+                     const RenderControl& control, const SceneDecimals* decimals) {
+    const ExactNumbers numbers = NumbersOf(scene, decimals);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     if (view == View::depth) {
-        const ExactScene exact(scene, Cw, Ch);
+        const ExactScene exact(numbers, Cw, Ch);
         PaintDepth(scene, canvas, stats, control, [&](int x, int y) {
             ExactRoot root;
             if (exact.Trace(x, y, &root) < 0)
@@ -200,12 +200,9 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         mpq_class cx, cy, cz, c;
     };
     std::vector<ExactSphere> spheres;
-    for (const Sphere& s : scene.spheres) {
-        const mpq_class cx(s.center.x), cy(s.center.y), cz(s.center.z), r(s.radius);
+    for (const auto& [cx, cy, cz, r] : numbers.spheres)
         spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r});
-    }
-    const mpq_class Vw_over_Cw = mpq_class(scene.Vw) / Cw, Vh_over_Ch = mpq_class(scene.Vh) / Ch,
-                    d(scene.d);
+    const mpq_class Vw_over_Cw = numbers.Vw / Cw, Vh_over_Ch = numbers.Vh / Ch, d(numbers.d);
     ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
         const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
         const mpq_class a = Dx * Dx + Dy * Dy + d * d;
@@ -233,9 +230,9 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
 }
 
 void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                     const RenderControl& control) {
+                     const RenderControl& control, const SceneDecimals* decimals) {
     Canvas exact(canvas.Cw(), canvas.Ch());
-    RenderExact(scene, exact, nullptr, control);
+    RenderExact(scene, exact, nullptr, control, decimals);
     std::atomic<long> differing{0};
     if (variant.precision == Precision::exact) {
         canvas = exact;
@@ -318,11 +315,11 @@ Color Faded(Color exact) {
 }
 
 void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
-                ViewStats* stats, const RenderControl& control) {
+                ViewStats* stats, const RenderControl& control, const SceneDecimals* decimals) {
     if (view == View::image)
-        return RenderVariant(variant, scene, canvas, control);
+        return RenderVariant(variant, scene, canvas, control, decimals);
     if (view == View::error)
-        return RenderErrorView(variant, scene, canvas, stats, control);
+        return RenderErrorView(variant, scene, canvas, stats, control, decimals);
     switch (variant.precision) {
     case Precision::float_:
         return RenderFloatView<float>(variant.quadratic, view, scene, canvas, stats, control);
@@ -331,7 +328,7 @@ void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& c
     case Precision::long_double:
         return RenderFloatView<long double>(variant.quadratic, view, scene, canvas, stats, control);
     case Precision::exact:
-        return RenderExactView(view, scene, canvas, stats, control);
+        return RenderExactView(view, scene, canvas, stats, control, decimals);
     }
 }
 

@@ -49,9 +49,11 @@ Color Faded(Color exact);
 // Renders the view of the scene in the variant's arithmetic. Throws what
 // RenderVariant and RenderExact throw.
 // On control's threads, with its progress and cancel; the pixels are the same
-// for every thread count.
+// for every thread count. The exact image, and the exact variant's views, take the
+// scene as `decimals` write it, as RenderVariant does.
 void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
-                ViewStats* stats = nullptr, const RenderControl& control = {});
+                ViewStats* stats = nullptr, const RenderControl& control = {},
+                const SceneDecimals* decimals = nullptr);
 
 // One line that says what the colors mean, for the window's strip.
 std::string Legend(View view, const ViewStats& stats);

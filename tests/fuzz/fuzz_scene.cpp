@@ -16,19 +16,21 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     cgfs::Scene scene;
+    cgfs::ScenePlaces places;
     try {
         scene = cgfs::ParseScene(std::string_view(reinterpret_cast<const char*>(data), size),
-                                 "fuzz.scene");
+                                 "fuzz.scene", &places);
     } catch (const cgfs::SceneError&) {
         return 0;
     }
+    const cgfs::SceneDecimals decimals = cgfs::DecimalsOf(places); // exact: the file as written
     cgfs::Canvas canvas(8, 8);
     for (const cgfs::Variant& variant : cgfs::AllVariants()) {
         for (cgfs::View view : cgfs::AllViews())
-            cgfs::RenderView(view, variant, scene, canvas);
+            cgfs::RenderView(view, variant, scene, canvas, nullptr, {}, &decimals);
         for (auto [x, y] : {std::pair{0, 0}, std::pair{-4, 3}}) {
             std::ostringstream out;
-            cgfs::PrintProbe(out, scene, 8, 8, x, y, variant);
+            cgfs::PrintProbe(out, scene, 8, 8, x, y, variant, &decimals);
         }
     }
     return 0;
