@@ -371,3 +371,22 @@ TEST_CASE("exact cost: the scenes that defeat the double filter send little to G
         CHECK(exact_stats.pixels_settled_exactly * 100 <= exact_stats.pixels);
     }
 }
+
+TEST_CASE("exact cost: the exact probe of a 10000-sphere scene is linear in the spheres") {
+    // Each sphere's own decision once built a scene of every sphere, 10^8 rational copies
+    // in all (some 40 s); the probe's choice must still be the exact image's.
+    const std::string path = CGFS_SOURCE_DIR "/tests/scenes/concentric_ulp_10000.scene";
+    ScenePlaces places;
+    const Scene scene = LoadSceneFile(path, &places);
+    const SceneDecimals decimals = DecimalsOf(places);
+    REQUIRE(scene.spheres.size() == 10000);
+    std::ostringstream text;
+    PrintProbe(text, scene, 9, 9, 0, 0, Variant{Precision::exact}, &decimals);
+    Canvas image(9, 9);
+    RenderExact(scene, image, nullptr, {}, &decimals);
+    const Color chosen = image.At(ScreenX(9, 0), ScreenY(9, 0));
+    const std::string want = "(" + std::to_string(chosen.r) + ", " + std::to_string(chosen.g) +
+                             ", " + std::to_string(chosen.b) + ")";
+    CHECK(text.str().find("\ncolor                               " + want + "\n") !=
+          std::string::npos);
+}

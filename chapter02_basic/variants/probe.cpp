@@ -253,8 +253,9 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
         if (sign < 0)
             continue;
         // Which roots are >= t_min = 1: the exact image's own decision, for this sphere alone.
-        ExactNumbers alone = numbers;
-        alone.spheres = {numbers.spheres[i]};
+        // Built from the viewport and this sphere only: copying every sphere for each
+        // one would make the probe of a 10,000-sphere scene quadratic.
+        ExactNumbers alone{numbers.Vw, numbers.Vh, numbers.d, {numbers.spheres[i]}};
         ExactRoot nearest;
         const bool hit = ExactScene(alone, Cw, Ch).Trace(x, y, &nearest) == 0;
         const mpq_class beta = -b / 2, quarter = discriminant / 4;
