@@ -385,8 +385,10 @@ TEST_CASE("exact cost: the exact probe of a 10000-sphere scene is linear in the 
     Canvas image(9, 9);
     RenderExact(scene, image, nullptr, {}, &decimals);
     const Color chosen = image.At(ScreenX(9, 0), ScreenY(9, 0));
-    const std::string want = "(" + std::to_string(chosen.r) + ", " + std::to_string(chosen.g) +
-                             ", " + std::to_string(chosen.b) + ")";
+    // Appended, not "(" + string: GCC 12 warns falsely (-Wrestrict) on the latter.
+    std::string want = "(";
+    want.append(std::to_string(chosen.r)).append(", ").append(std::to_string(chosen.g));
+    want.append(", ").append(std::to_string(chosen.b)).append(")");
     CHECK(text.str().find("\ncolor                               " + want + "\n") !=
           std::string::npos);
 }
