@@ -855,15 +855,20 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
 }
 
 // The split of each count of the table above: input rounding + arithmetic.
-void InputRoundingAtAGlance(std::ostream& md, const std::vector<SceneResult>& results) {
-    md << "\n## Input rounding and arithmetic, at a glance\n\nEach count above as input "
-          "rounding + arithmetic:\n\n| scene |";
+// A table's variant columns, after its "| scene |": the names, then the rule.
+void VariantColumns(std::ostream& md) {
     for (const Variant& v : AllVariants())
         md << " " << Name(v) << " |";
     md << "\n|---|";
     for (std::size_t i = 0; i < AllVariants().size(); i++)
         md << "---:|";
     md << "\n";
+}
+
+void InputRoundingAtAGlance(std::ostream& md, const std::vector<SceneResult>& results) {
+    md << "\n## Input rounding and arithmetic, at a glance\n\nEach count above as input "
+          "rounding + arithmetic:\n\n| scene |";
+    VariantColumns(md);
     for (const SceneResult& r : results) {
         md << "| " << r.scene.name << " |";
         for (const Measurement& m : r.measurements)
@@ -958,12 +963,7 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
     PriceOfBetterImages(md, results);
 
     md << "## Pixels differing from exact, at a glance\n\n| scene |";
-    for (const Variant& v : AllVariants())
-        md << " " << Name(v) << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < AllVariants().size(); i++)
-        md << "---:|";
-    md << "\n";
+    VariantColumns(md);
     for (const SceneResult& r : results) {
         md << "| [" << r.scene.name << "](#" << r.scene.name << "-" << r.scene.size << "-x-"
            << r.scene.size << ") |";
