@@ -21,6 +21,8 @@ class Canvas {
     // Screen coordinates: origin top-left, y down.
     Color At(int Sx, int Sy) const { return pixels_[static_cast<std::size_t>(Sy) * Cw_ + Sx]; }
     const std::vector<Color>& Pixels() const { return pixels_; }
+    // Screen row Sy's Cw pixels, for a renderer that writes a row at a time.
+    Color* Row(int Sy) { return pixels_.data() + static_cast<std::size_t>(Sy) * Cw_; }
 
   private:
     int Cw_, Ch_;

@@ -1,5 +1,7 @@
 #include "exact_filter.h"
 
+#include "exact_filter_bounds.h"
+
 #include <gmpxx.h>
 
 #include <cfenv>
@@ -16,14 +18,9 @@ static_assert(FLT_EVAL_METHOD == 0, "double expressions must be evaluated in dou
 
 namespace cgfs {
 
+using namespace filter_bounds;
+
 namespace {
-
-constexpr double u = 0x1p-53; // unit roundoff of double, round to nearest
-
-// eps(k) = (k + 1) u bounds gamma_k = k u / (1 - k u) with room for rounding the bound.
-constexpr double eps(int k) {
-    return (k + 1) * u;
-}
 
 // Magnitudes the bound is proven for: 0 or [2^-100, 2^100] (docs/exact.md).
 bool InRange(double v) {
@@ -39,13 +36,6 @@ int CertainSign(double v, double error) {
         return -1;
     return 0;
 }
-
-// The error budget K of comparing two bounded values (docs/exact.md, "Comparing roots").
-constexpr double K = 1 + 0x1p-40;
-
-// The depths k of the lemma (docs/exact.md, "The quantities"): each input is a leaf of
-// depth 1, its double within u of its decimal; E1's D_x, D_y of depth 3.
-constexpr int kBeta = 7, kF1 = 11, kBetaMinusA = 10, kDisc = 16; // and a: 9
 
 // c, exact, is 0 or at least 2^-304 in magnitude, so that its double is normal and no
 // product with it underflows (docs/exact.md, "No underflow").

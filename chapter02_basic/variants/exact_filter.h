@@ -33,16 +33,19 @@ class ExactFilter {
     // N = beta + s sqrt(disc) (unscaled); none proven farther than a decided root is kept.
     void Sift(int x, int y, std::vector<Contender>& contenders) const;
 
-  private:
-    struct Ray {
-        double Dx, Dy, Dz, abs_Dx, abs_Dy, abs_Dz, a;
-    };
-    Ray RayOf(int x, int y) const;
+    // What the filter computes once per sphere, since the camera is at the origin.
     struct FilterSphere {
         double cx, cy, cz, abs_cx, abs_cy, abs_cz;
         double r2;       // r * r, of the rounded r
         double c, abs_c; // the exact <C, C> - r^2 rounded toward 0, and |c|
     };
+    const std::vector<FilterSphere>& Spheres() const { return spheres_; }
+
+  private:
+    struct Ray {
+        double Dx, Dy, Dz, abs_Dx, abs_Dy, abs_Dz, a;
+    };
+    Ray RayOf(int x, int y) const;
     double Vw_, Vh_, d_;
     int Cw_, Ch_;
     std::vector<FilterSphere> spheres_;

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <limits>
-#include <set>
 #include <vector>
 
 namespace cgfs {
@@ -20,20 +19,6 @@ Color ColorOf(const Scene& scene, int sphere) {
                       : scene.spheres[static_cast<std::size_t>(sphere)].color;
 }
 
-// A sphere with the center and radius of an earlier one, as written, never wins Listing
-// 2-4's strict <, yet ties with it on every pixel, and ties go to GMP: leave it out.
-void LeaveOutRepeatedSpheres(Scene& scene, ExactNumbers& numbers) {
-    std::set<std::array<mpq_class, 4>> seen;
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i)
-        if (seen.insert(numbers.spheres[i]).second) {
-            scene.spheres[kept] = scene.spheres[i];
-            numbers.spheres[kept++] = numbers.spheres[i];
-        }
-    scene.spheres.resize(kept);
-    numbers.spheres.resize(kept);
-}
-
 } // namespace
 
 // Listing 2-2's loops and PutPixel, the columns shared among threads, one tracer each;
@@ -41,8 +26,7 @@ void LeaveOutRepeatedSpheres(Scene& scene, ExactNumbers& numbers) {
 void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
                  const RenderControl& control, const SceneDecimals* decimals) {
     Scene scene = all_spheres;
-    ExactNumbers numbers = NumbersOf(scene, decimals);
-    LeaveOutRepeatedSpheres(scene, numbers);
+    const ExactNumbers numbers = NumbersWithoutRepeats(scene, decimals);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     std::vector<ExactStagedTracer> tracers(static_cast<std::size_t>(std::max(1, control.threads)),
                                            ExactStagedTracer(scene, numbers, Cw, Ch));

@@ -16,6 +16,7 @@ namespace cgfs {
 struct ExactStats {
     std::uint64_t pixels = 0, pixels_settled_exactly = 0;
     std::uint64_t by_filter = 0, by_sifting = 0, by_double_double = 0;
+    std::uint64_t by_footprint = 0; // RenderExactFast: background with no sphere to test
 };
 
 // The exact image: every decision true for the scene's numbers as written (`decimals`, as
@@ -26,6 +27,13 @@ struct ExactStats {
 // decimals that are not its own (NumbersOf).
 void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr,
                  const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
+
+// RenderExact's image, fast (docs/performance.md): each 8 x 8 tile tests only the spheres
+// whose footprint (footprint.h) touches it, is background with no ray when none does, and
+// runs the filter on eight pixels at once (exact_lanes.h); what the filter leaves undecided
+// goes through RenderExact's stages. Throws as RenderExact does.
+void RenderExactFast(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr,
+                     const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
 
 // The same decisions, every one made in GMP rationals, no filter (for the cross-check).
 void RenderExactUnfiltered(const Scene& scene, Canvas& canvas,

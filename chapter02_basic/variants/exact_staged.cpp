@@ -1,5 +1,7 @@
 #include "exact_staged.h"
 
+#include <set>
+
 namespace cgfs {
 
 ExactStagedTracer::ExactStagedTracer(const Scene& scene, const ExactNumbers& numbers, int Cw,
@@ -31,6 +33,20 @@ int ExactStagedTracer::Settle(int x, int y) {
     ++stats_.by_rationals;
     stats_.spheres_in_rationals += contenders_.size();
     return exact_.Trace(x, y, contenders_);
+}
+
+ExactNumbers NumbersWithoutRepeats(Scene& scene, const SceneDecimals* decimals) {
+    ExactNumbers numbers = NumbersOf(scene, decimals);
+    std::set<std::array<mpq_class, 4>> seen;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+        if (seen.insert(numbers.spheres[i]).second) {
+            scene.spheres[kept] = scene.spheres[i];
+            numbers.spheres[kept++] = numbers.spheres[i];
+        }
+    scene.spheres.resize(kept);
+    numbers.spheres.resize(kept);
+    return numbers;
 }
 
 } // namespace cgfs

@@ -13,7 +13,21 @@ namespace cgfs {
 
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column) {
-    const int first = -Cw / 2, end = (Cw + 1) / 2;
+    const int first = -Cw / 2;
+    ForEachIndex(Cw, control, [&](int worker, int i) { column(worker, first + i); });
+}
+
+void ForEachIndex(int count, const RenderControl& control,
+                  const std::function<void(int worker, int i)>& task) {
+    const int first = 0, end = count;
+    if (control.threads <= 1 && !control.progress) {
+        for (int i = first; i < end; ++i) {
+            if (control.cancel != nullptr && control.cancel->load())
+                throw RenderCancelled();
+            task(0, i);
+        }
+        return;
+    }
     std::atomic<int> next{first}, done{0};
     std::atomic<bool> failed{false};
     std::exception_ptr error;
@@ -23,8 +37,8 @@ void ForEachColumn(int Cw, const RenderControl& control,
     };
     const auto work = [&](int worker) {
         try {
-            for (int x = next++; x < end && !stop(); x = next++) {
-                column(worker, x);
+            for (int i = next++; i < end && !stop(); i = next++) {
+                task(worker, i);
                 ++done;
             }
         } catch (...) {

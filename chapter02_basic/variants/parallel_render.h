@@ -13,10 +13,14 @@
 
 namespace cgfs {
 
-// Calls column(worker, x) once for every x of Listing 2-2's outer loop, the columns
-// shared out one at a time among control.threads workers (worker is 0..threads-1).
-// Reports progress and honors cancel between columns. An exception in a worker,
-// or a thread that cannot start (as std::bad_alloc), is rethrown here.
+// Calls task(worker, i) once for every i in [0, count), shared out one at a time among
+// control.threads workers (worker is 0..threads-1); on this thread alone when there is one
+// and no progress to report. Reports progress and honors cancel between tasks. An exception
+// in a worker, or a thread that cannot start (as std::bad_alloc), is rethrown here.
+void ForEachIndex(int count, const RenderControl& control,
+                  const std::function<void(int worker, int i)>& task);
+
+// ForEachIndex over the x of Listing 2-2's outer loop.
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column);
 

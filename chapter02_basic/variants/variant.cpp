@@ -162,7 +162,7 @@ void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
     case Precision::long_double:
         return RenderWith<long double>(variant.quadratic, scene, canvas, control);
     case Precision::exact:
-        return RenderExact(scene, canvas, nullptr, control, decimals);
+        return RenderExactFast(scene, canvas, nullptr, control, decimals);
     }
 }
 

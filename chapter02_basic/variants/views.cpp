@@ -232,7 +232,7 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
 void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats,
                      const RenderControl& control, const SceneDecimals* decimals) {
     Canvas exact(canvas.Cw(), canvas.Ch());
-    RenderExact(scene, exact, nullptr, control, decimals);
+    RenderExactFast(scene, exact, nullptr, control, decimals);
     std::atomic<long> differing{0};
     if (variant.precision == Precision::exact) {
         canvas = exact;

@@ -1,9 +1,11 @@
 // libFuzzer target: any bytes either parse or raise SceneError; what parses
 // renders at 8 x 8 in every variant and every view, the exact image's filter and
 // GMP included, even where CheckRange would refuse it (out of range must still
-// not crash), and the probe prints two of its pixels in every variant.
+// not crash), and the probe prints two of its pixels in every variant. The fast
+// exact image must equal the reference one, at 8 x 8 and at 13 x 9.
 
 #include "program/scene_file.h"
+#include "variants/exact_render.h"
 #include "variants/probe.h"
 #include "variants/variant.h"
 #include "variants/views.h"
@@ -24,6 +26,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     const cgfs::SceneDecimals decimals = cgfs::DecimalsOf(places); // exact: the file as written
+    for (auto [Cw, Ch] : {std::pair{8, 8}, std::pair{13, 9}}) {
+        cgfs::Canvas reference(Cw, Ch), fast(Cw, Ch);
+        try {
+            cgfs::RenderExact(scene, reference, nullptr, {}, &decimals);
+        } catch (const std::invalid_argument&) {
+            break; // a scene the exact image refuses (NaN, d <= 0): RenderView covers it below
+        }
+        cgfs::RenderExactFast(scene, fast, nullptr, {}, &decimals);
+        if (cgfs::DifferingPixels(reference, fast) != 0)
+            __builtin_trap();
+    }
     cgfs::Canvas canvas(8, 8);
     for (const cgfs::Variant& variant : cgfs::AllVariants()) {
         for (cgfs::View view : cgfs::AllViews())
