@@ -3,6 +3,7 @@
 // footprints; and the footprints themselves against the pixels each sphere truly covers.
 
 #include "program/scene_file.h"
+#include "variants/exact_lanes.h"
 #include "variants/exact_rational.h"
 #include "variants/exact_render.h"
 #include "variants/footprint.h"
@@ -223,4 +224,31 @@ TEST_CASE("exact fast: tiles no footprint touches are background without a ray")
     RenderExact(s.scene, canvas, &reference, {}, &s.decimals);
     CHECK(stats.pixels_settled_exactly <= reference.pixels_settled_exactly);
     CHECK(stats.by_filter + stats.by_footprint >= reference.by_filter);
+}
+
+TEST_CASE("exact fast: every step left out, and every lane width, renders the same image") {
+    const std::string root = CGFS_SOURCE_DIR "/chapter02_basic/scenes";
+    const std::vector<Written> scenes = {
+        Loaded(root + "/figure_2_10.scene"), Loaded(root + "/extreme/tangent_rays.scene"),
+        Loaded(root + "/extreme/inside_sphere.scene"), Parsed(RandomSpheres(200, 11))};
+    for (const Written& s : scenes) {
+        Canvas reference(57, 43);
+        RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
+        for (bool footprints : {false, true})
+            for (bool convex_tiles : {false, true})
+                for (int lanes : {2, 4, 8}) {
+                    CAPTURE(footprints);
+                    CAPTURE(convex_tiles);
+                    CAPTURE(lanes);
+                    Canvas fast(57, 43);
+                    RenderExactFast(s.scene, fast, nullptr, {}, &s.decimals,
+                                    FastExactSteps{footprints, convex_tiles, lanes});
+                    CHECK(DifferingPixels(reference, fast) == 0);
+                }
+    }
+    // The widths this machine runs, as asked for; 2 runs everywhere.
+    CHECK(LaneWidth(2) == 2);
+    CHECK(LaneWidth(1) == 2);
+    CHECK(LaneWidth(4) <= 4);
+    CHECK(LaneWidth(0) == LaneWidth(8));
 }

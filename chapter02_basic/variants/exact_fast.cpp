@@ -23,7 +23,8 @@ struct Worker {
 } // namespace
 
 void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
-                     const RenderControl& control, const SceneDecimals* decimals) {
+                     const RenderControl& control, const SceneDecimals* decimals,
+                     const FastExactSteps& steps) {
     Scene scene = all_spheres;
     const ExactNumbers numbers = NumbersWithoutRepeats(scene, decimals);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
@@ -31,8 +32,13 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
     const FilterArrays arrays(filter.Spheres(), numbers);
 
     std::vector<Footprint> footprints;
+    const Footprint everywhere{-(Cw / 2),          (Cw - 1) / 2, -(Ch / 2),  (Ch - 1) / 2,
+                               -(Cw / 2 + Ch / 2), Cw + Ch,      -(Cw + Ch), Cw + Ch};
     for (const std::array<mpq_class, 4>& sphere : numbers.spheres)
-        footprints.push_back(FootprintOf(sphere, numbers.Vw, numbers.Vh, numbers.d, Cw, Ch));
+        footprints.push_back(steps.footprints
+                                 ? FootprintOf(sphere, numbers.Vw, numbers.Vh, numbers.d, Cw, Ch)
+                                 : everywhere);
+    const int width = LaneWidth(steps.lanes);
     std::vector<Color> palette{scene.background_color}; // sphere i's color at i + 1
     for (const Sphere& sphere : scene.spheres)
         palette.push_back(sphere.color);
@@ -76,15 +82,16 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
             std::copy_n(column_Dx.begin() + Sx_first, kLanes, Dx);
             const auto DyOf = [&](int Sy) { return row_Dy[static_cast<std::size_t>(Sy)]; };
             int chosen[kLanes];
-            if (filter.Applies() && worker.tile.size() == 1 && lanes == kTile &&
-                Sy_end - Sy_first == kTile) {
+            if (steps.convex_tiles && filter.Applies() && worker.tile.size() == 1 &&
+                lanes == kTile && Sy_end - Sy_first == kTile) {
                 // One sphere, and the pixels it offers a root form a convex set (docs/
                 // performance.md): when it holds the tile's four corners it holds the tile.
                 const double corners_x[kLanes] = {Dx[0], Dx[kTile - 1], Dx[0], Dx[kTile - 1],
                                                   Dx[0], Dx[0],         Dx[0], Dx[0]};
                 const double top = DyOf(Sy_first), bottom = DyOf(Sy_end - 1);
                 const double corners_y[kLanes] = {top, top, bottom, bottom, top, top, top, top};
-                TraceLanes(arrays, worker.tile.data(), 1, corners_x, corners_y, scene.d, chosen);
+                TraceLanes(width, arrays, worker.tile.data(), 1, corners_x, corners_y, scene.d,
+                           chosen);
                 if (std::count(chosen, chosen + kLanes, worker.tile[0]) == kLanes) {
                     for (int Sy = Sy_first; Sy < Sy_end; ++Sy)
                         std::fill_n(canvas.Row(Sy) + Sx_first, kTile, palette[worker.tile[0] + 1]);
@@ -96,8 +103,8 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
                 std::fill_n(chosen, kLanes, ExactFilter::kUndecided);
                 if (filter.Applies()) {
                     std::fill_n(Dy, kLanes, DyOf(Sy));
-                    TraceLanes(arrays, worker.tile.data(), static_cast<int>(worker.tile.size()), Dx,
-                               Dy, scene.d, chosen);
+                    TraceLanes(width, arrays, worker.tile.data(),
+                               static_cast<int>(worker.tile.size()), Dx, Dy, scene.d, chosen);
                 }
                 Color* row = canvas.Row(Sy) + Sx_first;
                 worker.by_lanes += lanes;

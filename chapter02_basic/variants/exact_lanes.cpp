@@ -1,5 +1,7 @@
 #include "exact_lanes_kernel.h"
 
+#include <algorithm>
+
 namespace cgfs {
 
 FilterArrays::FilterArrays(const std::vector<ExactFilter::FilterSphere>& spheres,
@@ -27,27 +29,34 @@ void TraceLanes128(const FilterArrays& s, const int* candidates, int count,
     Kernel<2>(s, candidates, count, Dx, Dy, d, chosen); // SSE2 on x86-64, NEON on arm64
 }
 
-using KernelFn = decltype(&TraceLanes128);
-
-// The widest kernel the machine runs, chosen once.
-KernelFn MachineKernel() {
+bool Runs(int width) {
 #if defined(__x86_64__) && defined(__GNUC__)
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"))
-        return TraceLanesAvx512;
-    if (__builtin_cpu_supports("avx2"))
-        return TraceLanesAvx2;
+    if (width == 8)
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+    if (width == 4)
+        return __builtin_cpu_supports("avx2");
 #endif
-    return TraceLanes128;
+    return width == 2;
 }
 
 } // namespace
 
-void TraceLanes(const FilterArrays& spheres, const int* candidates, int count,
+int LaneWidth(int requested) {
+    static const int widest = Runs(8) ? 8 : Runs(4) ? 4 : 2;
+    return requested <= 0 ? widest : std::max(2, std::min(requested, widest));
+}
+
+void TraceLanes(int width, const FilterArrays& spheres, const int* candidates, int count,
                 const double (&Dx)[kLanes], const double (&Dy)[kLanes], double d,
                 int (&chosen)[kLanes]) {
-    static const KernelFn kernel = MachineKernel();
-    kernel(spheres, candidates, count, Dx, Dy, d, chosen);
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (width == 8)
+        return TraceLanesAvx512(spheres, candidates, count, Dx, Dy, d, chosen);
+    if (width == 4)
+        return TraceLanesAvx2(spheres, candidates, count, Dx, Dy, d, chosen);
+#endif
+    TraceLanes128(spheres, candidates, count, Dx, Dy, d, chosen);
 }
 
 } // namespace cgfs

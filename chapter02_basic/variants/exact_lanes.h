@@ -21,11 +21,15 @@ struct FilterArrays {
                  const ExactNumbers& numbers);
 };
 
-// For the pixels whose rays are (Dx[i], Dy[i], d), i < kLanes, with D_x = x Vw / Cw and
-// D_y = y Vh / Ch computed as ExactFilter does: the sphere TraceRay truly chooses among the
-// candidates (indices into the arrays, in scene order), -1 for none, or
-// ExactFilter::kUndecided. True only where ExactFilter's Applies() is.
-void TraceLanes(const FilterArrays& spheres, const int* candidates, int count,
+// With vectors of `width` (LaneWidth's answer) doubles, for the pixels whose rays are (Dx[i],
+// Dy[i], d), i < kLanes, with D_x = x Vw / Cw and D_y = y Vh / Ch computed as ExactFilter does: the
+// sphere TraceRay truly chooses among the candidates (indices into the arrays, in scene order), -1
+// for none, or ExactFilter::kUndecided. True only where ExactFilter's Applies() is. The vector
+// width TraceLanes runs at when asked for `requested` lanes (0: the widest): 8 with AVX-512, 4 with
+// AVX2, 2 elsewhere, never more than requested (but 2 at least).
+int LaneWidth(int requested = 0);
+
+void TraceLanes(int width, const FilterArrays& spheres, const int* candidates, int count,
                 const double (&Dx)[kLanes], const double (&Dy)[kLanes], double d,
                 int (&chosen)[kLanes]);
 

@@ -32,8 +32,17 @@ void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr
 // whose footprint (footprint.h) touches it, is background with no ray when none does, and
 // runs the filter on eight pixels at once (exact_lanes.h); what the filter leaves undecided
 // goes through RenderExact's stages. Throws as RenderExact does.
+// Its steps can be left out one by one, for the ladder of docs/performance.md; the image is
+// the same whichever run.
+struct FastExactSteps {
+    bool footprints = true;   // off: every tile tests every sphere, and none is background
+    bool convex_tiles = true; // off: no tile is settled by its four corners
+    int lanes =
+        0; // the filter's vector width, 2, 4 or 8 (as far as the machine runs it), 0: widest
+};
 void RenderExactFast(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr,
-                     const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
+                     const RenderControl& control = {}, const SceneDecimals* decimals = nullptr,
+                     const FastExactSteps& steps = {});
 
 // The same decisions, every one made in GMP rationals, no filter (for the cross-check).
 void RenderExactUnfiltered(const Scene& scene, Canvas& canvas,
