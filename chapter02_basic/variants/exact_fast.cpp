@@ -1,3 +1,4 @@
+#include "cache_lines.h"
 #include "exact_lanes.h"
 #include "exact_render.h"
 #include "exact_staged.h"
@@ -14,8 +15,9 @@ namespace {
 
 constexpr int kTile = kLanes; // a tile is 8 x 8 pixels: eight rows of eight lanes
 
-struct Worker {
-    std::vector<int> band, tile;             // the spheres whose footprints meet the band, the tile
+// Each on cache lines of its own: the counters change on every row.
+struct alignas(64) Worker {
+    LineVector<int> band, tile;              // the spheres whose footprints meet the band, the tile
     std::optional<ExactStagedTracer> stages; // built at the first pixel the lanes leave open
     std::uint64_t by_footprint = 0, by_lanes = 0;
 };
@@ -31,26 +33,35 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
     const ExactFilter filter(scene, numbers, Cw, Ch);
     const FilterArrays arrays(filter.Spheres(), numbers);
 
-    std::vector<Footprint> footprints;
+    // The footprints, in GMP: on the render's threads too, 64 spheres at a time.
     const Footprint everywhere{-(Cw / 2),          (Cw - 1) / 2, -(Ch / 2),  (Ch - 1) / 2,
                                -(Cw / 2 + Ch / 2), Cw + Ch,      -(Cw + Ch), Cw + Ch};
-    for (const std::array<mpq_class, 4>& sphere : numbers.spheres)
-        footprints.push_back(steps.footprints
-                                 ? FootprintOf(sphere, numbers.Vw, numbers.Vh, numbers.d, Cw, Ch)
-                                 : everywhere);
+    LineVector<Footprint> footprints(numbers.spheres.size(), everywhere);
+    if (steps.footprints) {
+        constexpr int kGroup = 64;
+        const int n = static_cast<int>(footprints.size());
+        ForEachIndex((n + kGroup - 1) / kGroup, RenderControl{control.threads, {}, control.cancel},
+                     [&](int, int group) {
+                         for (int i = group * kGroup; i < std::min(n, (group + 1) * kGroup); ++i)
+                             footprints[static_cast<std::size_t>(i)] =
+                                 FootprintOf(numbers.spheres[static_cast<std::size_t>(i)],
+                                             numbers.Vw, numbers.Vh, numbers.d, Cw, Ch);
+                     });
+    }
     const int width = LaneWidth(steps.lanes);
-    std::vector<Color> palette{scene.background_color}; // sphere i's color at i + 1
+    LineVector<Color> palette{scene.background_color}; // sphere i's color at i + 1
     for (const Sphere& sphere : scene.spheres)
         palette.push_back(sphere.color);
 
     // E1..E3 as ExactFilter computes them, once per column and once per row (screen order;
     // the columns padded to whole tiles).
-    std::vector<double> column_Dx((Cw + kTile - 1) / kTile * kTile, 0.0), row_Dy;
+    LineVector<double> column_Dx((Cw + kTile - 1) / kTile * kTile, 0.0), row_Dy;
     for (int Sx = 0; Sx < Cw; ++Sx)
         column_Dx[static_cast<std::size_t>(Sx)] = CanvasX(Cw, Sx) * scene.Vw / Cw;
     for (int Sy = 0; Sy < Ch; ++Sy)
         row_Dy.push_back(CanvasY(Ch, Sy) * scene.Vh / Ch);
 
+    const LineVector<Color> background(static_cast<std::size_t>(Cw), scene.background_color);
     std::vector<Worker> workers(static_cast<std::size_t>(std::max(1, control.threads)));
     const int bands = (Ch + kTile - 1) / kTile;
     ForEachIndex(bands, control, [&](int w, int band) {
@@ -63,10 +74,16 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
         for (int i = 0; i < static_cast<int>(footprints.size()); ++i)
             if (footprints[static_cast<std::size_t>(i)].Meets(x_left, x_right, y_bottom, y_top))
                 worker.band.push_back(i);
-        // The band starts as background: one row filled, then copied.
-        std::fill_n(canvas.Row(Sy_first), Cw, scene.background_color);
-        for (int Sy = Sy_first + 1; Sy < Sy_end; ++Sy)
-            std::copy_n(canvas.Row(Sy_first), Cw, canvas.Row(Sy));
+        // A run of tiles no sphere can cover is background, with no ray: copied from a
+        // background row, each pixel written once.
+        int background_from = 0;
+        const auto background_until = [&](int Sx_end) {
+            for (int Sy = Sy_first; Sy < Sy_end; ++Sy)
+                std::copy_n(background.begin() + background_from, Sx_end - background_from,
+                            canvas.Row(Sy) + background_from);
+            worker.by_footprint +=
+                static_cast<std::uint64_t>(Sx_end - background_from) * (Sy_end - Sy_first);
+        };
         for (int Sx_first = 0; Sx_first < Cw; Sx_first += kTile) {
             const int lanes = std::min(Cw - Sx_first, kTile);
             worker.tile.clear();
@@ -74,10 +91,10 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
             for (int i : worker.band)
                 if (footprints[static_cast<std::size_t>(i)].Meets(x0, x1, y_bottom, y_top))
                     worker.tile.push_back(i);
-            if (worker.tile.empty()) { // no sphere can cover the tile: background, no ray
-                worker.by_footprint += static_cast<std::uint64_t>(lanes) * (Sy_end - Sy_first);
+            if (worker.tile.empty())
                 continue;
-            }
+            background_until(Sx_first);
+            background_from = Sx_first + lanes;
             double Dx[kLanes], Dy[kLanes];
             std::copy_n(column_Dx.begin() + Sx_first, kLanes, Dx);
             const auto DyOf = [&](int Sy) { return row_Dy[static_cast<std::size_t>(Sy)]; };
@@ -120,6 +137,7 @@ void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats
                     row[k] = palette[chosen[k] + 1];
             }
         }
+        background_until(Cw);
     });
     if (stats != nullptr) {
         *stats = {};

@@ -2,6 +2,7 @@
 // The exact image's one-pass filter (ExactFilter::Trace) on eight pixels of a row at once:
 // the same formulas and bounds, each operation on eight lanes (docs/performance.md, "SIMD").
 
+#include "cache_lines.h"
 #include "exact_filter.h"
 
 #include <vector>
@@ -13,10 +14,10 @@ constexpr int kLanes = 8;
 // The filter's per-sphere constants as one array per quantity, so that a sphere's value
 // loads into every lane at once.
 struct FilterArrays {
-    std::vector<double> cx, cy, cz, abs_cx, abs_cy, abs_cz, r2, c, abs_c;
+    LineVector<double> cx, cy, cz, abs_cx, abs_cy, abs_cz, r2, c, abs_c;
     // 1 when the sphere lies wholly beyond the projection plane, cz - r > d exactly: every
     // point of it has z > d, so every root has t > 1 and TraceRay's range asks nothing.
-    std::vector<char> beyond;
+    LineVector<char> beyond;
     FilterArrays(const std::vector<ExactFilter::FilterSphere>& spheres,
                  const ExactNumbers& numbers);
 };

@@ -43,18 +43,30 @@ class TangentBound {
   public:
     // wc = w . (cx, cy), w2 = |w|^2; pixel i has k(i) = i step.
     TangentBound(const mpq_class& wc, const mpq_class& cz, const mpq_class& r, int w2,
-                 const mpq_class& step)
-        : A_(cz * cz - r * r), B_(wc * cz), E_(wc * wc - w2 * r * r), step_(step) {}
+                 const mpq_class& step) {
+        const mpq_class A = cz * cz - r * r, B = wc * cz, E = wc * wc - w2 * r * r;
+        // In integers over one positive denominator L, and k = i p / q with q > 0: the signs
+        // below times L q or L q^2, with no rational's gcd to pay.
+        mpz_class L;
+        mpz_lcm(L.get_mpz_t(), A.get_den_mpz_t(), B.get_den_mpz_t());
+        mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), E.get_den_mpz_t());
+        a_ = A.get_num() * (L / A.get_den());
+        b_ = B.get_num() * (L / B.get_den());
+        e_ = E.get_num() * (L / E.get_den());
+        p_ = step.get_num();
+        q_ = step.get_den();
+    }
 
     // Is every k(i) with i >= j (side +1) or i <= j (side -1) outside the ball?
     bool Excludes(int j, int side) const {
-        const mpq_class k = j * step_;
-        const mpq_class from_vertex = A_ * k - B_;
-        return sgn(from_vertex) == side && sgn((A_ * k - 2 * B_) * k + E_) > 0;
+        const mpz_class jp = j * p_;
+        // (A k - B) L q and q(k) L q^2 = (A k^2 - 2 B k + E) L q^2.
+        const mpz_class from_vertex = a_ * jp - b_ * q_;
+        return sgn(from_vertex) == side && sgn((a_ * jp - 2 * b_ * q_) * jp + e_ * q_ * q_) > 0;
     }
 
   private:
-    mpq_class A_, B_, E_, step_;
+    mpz_class a_, b_, e_, p_, q_;
 };
 
 // Narrows the span to the tangent bound where exact checks prove it, starting from the

@@ -1,7 +1,10 @@
 #include "parallel_render.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <new>
@@ -13,19 +16,135 @@ namespace cgfs {
 
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column) {
-    const int first = -Cw / 2;
-    ForEachIndex(Cw, control, [&](int worker, int i) { column(worker, first + i); });
+    // Bands of adjacent columns, handed out from both ends in turn: two threads at work at
+    // once are then far apart and seldom write one cache line of a row, which costs both.
+    constexpr int kBand = 32;
+    const int first = -Cw / 2, bands = (Cw + kBand - 1) / kBand;
+    ForEachIndex(bands, control, [&](int worker, int i) {
+        const int band = i % 2 == 0 ? i / 2 : bands - 1 - i / 2;
+        for (int x = first + band * kBand; x < first + std::min(Cw, (band + 1) * kBand); x++)
+            column(worker, x);
+    });
 }
+
+void ForEachRow(int Ch, const RenderControl& control,
+                const std::function<void(int worker, int y)>& row) {
+    constexpr int kBand = 8;
+    const int first = -Ch / 2, bands = (Ch + kBand - 1) / kBand;
+    ForEachIndex(bands, control, [&](int worker, int band) {
+        for (int y = first + band * kBand; y < first + std::min(Ch, (band + 1) * kBand); y++)
+            row(worker, y);
+    });
+}
+
+namespace {
+
+// Threads kept from one render to the next. A render of a few milliseconds would otherwise
+// wait for a new thread to start and for an idle processor to wake; so after each job the
+// threads spin for a while (yielding to anything else runnable) before they sleep.
+class WorkerPool {
+  public:
+    ~WorkerPool() {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+            ++generation_;
+        }
+        wake_.notify_all();
+        for (std::thread& t : threads_)
+            t.join();
+    }
+
+    // Runs job(w) for every w in [from, to) on the pool's threads and returns at once;
+    // Wait() returns when all have returned. One job at a time (job_mutex_). Throws
+    // std::system_error when a thread cannot start.
+    void Start(int from, int to, const std::function<void(int)>& job) {
+        job_lock_ = std::unique_lock<std::mutex>(job_mutex_);
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            while (static_cast<int>(threads_.size()) < to - from) {
+                const int index = static_cast<int>(threads_.size());
+                threads_.emplace_back([this, index] { Loop(index); });
+            }
+            job_ = &job;
+            from_ = from, to_ = to;
+            remaining_ = static_cast<int>(threads_.size());
+            ++generation_;
+        }
+        wake_.notify_all();
+    }
+
+    void Wait() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        done_.wait(lock, [&] { return remaining_.load() == 0; });
+        lock.unlock();
+        job_lock_.unlock();
+    }
+
+  private:
+    static constexpr auto kSpin = std::chrono::milliseconds(20);
+
+    void Loop(int index) {
+        std::uint64_t seen = 0;
+        for (;;) {
+            const auto until = std::chrono::steady_clock::now() + kSpin;
+            while (generation_.load() == seen && std::chrono::steady_clock::now() < until)
+                std::this_thread::yield();
+            const std::function<void(int)>* job = nullptr;
+            int worker = 0;
+            {
+                std::unique_lock<std::mutex> lock(mutex_);
+                wake_.wait(lock, [&] { return generation_.load() != seen; });
+                if (stop_)
+                    return;
+                seen = generation_.load();
+                job = job_;
+                worker = from_ + index;
+                if (worker >= to_)
+                    job = nullptr;
+            }
+            if (job != nullptr)
+                (*job)(worker);
+            if (--remaining_ == 0) {
+                const std::lock_guard<std::mutex> lock(mutex_);
+                done_.notify_all();
+            }
+        }
+    }
+
+    std::mutex job_mutex_; // held from Start to Wait
+    std::unique_lock<std::mutex> job_lock_;
+    std::mutex mutex_; // guards what follows but the atomics
+    std::condition_variable wake_, done_;
+    std::vector<std::thread> threads_;
+    std::atomic<std::uint64_t> generation_{0};
+    std::atomic<int> remaining_{0};
+    const std::function<void(int)>* job_ = nullptr;
+    int from_ = 0, to_ = 0;
+    bool stop_ = false;
+};
+
+WorkerPool& Pool() {
+    static WorkerPool pool;
+    return pool;
+}
+
+// Set on the pool's work, so that a render started from inside one runs on its own thread.
+thread_local bool in_pool_work = false;
+
+} // namespace
 
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task) {
     const int first = 0, end = count;
-    if (control.threads <= 1 && !control.progress) {
+    if ((control.threads <= 1 && !control.progress) || in_pool_work) {
         for (int i = first; i < end; ++i) {
             if (control.cancel != nullptr && control.cancel->load())
                 throw RenderCancelled();
             task(0, i);
         }
+        if (control.progress)
+            control.progress(1.0);
         return;
     }
     std::atomic<int> next{first}, done{0};
@@ -35,7 +154,8 @@ void ForEachIndex(int count, const RenderControl& control,
     const auto stop = [&] {
         return failed.load() || (control.cancel != nullptr && control.cancel->load());
     };
-    const auto work = [&](int worker) {
+    const std::function<void(int)> work = [&](int worker) {
+        in_pool_work = true;
         try {
             for (int i = next++; i < end && !stop(); i = next++) {
                 task(worker, i);
@@ -47,30 +167,24 @@ void ForEachIndex(int count, const RenderControl& control,
                 error = std::current_exception();
             failed = true;
         }
+        in_pool_work = false;
     };
+    // The pool's threads do the work; this one reports progress or sleeps. (Working here
+    // too, it would often share a processor with a pool thread that the system has not
+    // yet moved away.)
     const int threads = std::max(1, control.threads);
-    std::vector<std::thread> workers;
     try {
-        for (int w = 0; w < threads; ++w)
-            workers.emplace_back(work, w);
+        Pool().Start(0, threads, work);
     } catch (const std::system_error&) {
-        failed = true; // no thread: the machine is out of resources, reported as memory
-        for (std::thread& t : workers)
-            t.join();
-        throw std::bad_alloc();
+        throw std::bad_alloc(); // no thread: the machine is out of resources, reported as memory
     }
-    // This thread reports progress while the workers render.
-    const auto joined = [&] {
-        for (std::thread& t : workers)
-            t.join();
-    };
     if (control.progress) {
         while (done.load() < end - first && !stop()) {
             control.progress(static_cast<double>(done.load()) / (end - first));
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
         }
     }
-    joined();
+    Pool().Wait();
     if (error)
         std::rethrow_exception(error);
     if (control.cancel != nullptr && control.cancel->load() && done.load() < end - first)
