@@ -1,7 +1,13 @@
 # The accuracy study: every variant on the default and the extreme scenes,
 # timed and compared pixel for pixel with the exact image (docs/accuracy.md).
+# And the performance page (docs/performance.md): the ladder to the fastest exact image.
+add_library(cgfs_bench STATIC bench_common.cpp ladder.cpp)
+target_include_directories(cgfs_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgfs_bench PUBLIC chapter02)
 add_executable(accuracy_study accuracy_study.cpp)
-target_link_libraries(accuracy_study PRIVATE chapter02)
+target_link_libraries(accuracy_study PRIVATE cgfs_bench)
+add_executable(performance performance.cpp)
+target_link_libraries(performance PRIVATE cgfs_bench)
 
 # The report names the flags the chapter's code was built with.
 get_property(cgfs_study_options DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTY COMPILE_OPTIONS)
@@ -9,10 +15,13 @@ list(JOIN cgfs_study_options " " cgfs_study_options)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" cgfs_study_build_type)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${cgfs_study_build_type}} ${cgfs_study_options}"
        cgfs_study_flags)
+target_compile_definitions(cgfs_bench PRIVATE CGFS_CXX_FLAGS="${cgfs_study_flags}")
 target_compile_definitions(accuracy_study PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CGFS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  CGFS_CXX_FLAGS="${cgfs_study_flags}")
+  CGFS_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(performance PRIVATE
+  CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGFS_PROGRAM="$<TARGET_FILE:chapter02_basic>")
 
 # Bad input exits 2 and a folder that cannot be written exits 1, before any measuring
 # (not under ThreadSanitizer, which builds only the threaded tests);
@@ -28,4 +37,10 @@ if(CGFS_TESTS AND NOT CGFS_TSAN)
   add_test(NAME accuracy_study_writes_docs
     COMMAND sh -c "d=$(mktemp -d) && \"$0\" --reps 1 --size 8 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## Conclusions' \"$d/accuracy.md\" && [ -s \"$d/images/error_tiny_sphere_double-book.png\" ]; s=$?; rm -rf \"$d\"; exit $s" ${study})
   set_tests_properties(accuracy_study_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
+  set(performance $<TARGET_FILE:performance>)
+  add_test(NAME performance_bad_option
+    COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^performance: error: unknown option '--bogus'$\"" ${performance})
+  add_test(NAME performance_writes_docs
+    COMMAND sh -c "d=$(mktemp -d) && \"$0\" --quick --reps 1 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## The images are the same' \"$d/performance.md\" && grep -q '<svg' \"$d/images/perf_pixels.svg\"; s=$?; rm -rf \"$d\"; exit $s" ${performance})
+  set_tests_properties(performance_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
 endif()

@@ -2,6 +2,7 @@
 // on the Figure 2-10 scene and on every extreme scene, timed, and compared pixel
 // for pixel with the exact image.
 
+#include "bench_common.h"
 #include "image_file.h"
 #include "program/progress.h"
 #include "program/scene_file.h"
@@ -44,15 +45,7 @@ struct StudyOptions {
     int threads = 1;               // --threads N: 1 keeps Listing 2-2's own loop
 };
 
-// Bad input: exit 2.
-struct StudyError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-// A failure to write the page or its images: exit 1.
-struct WriteError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using StudyError = UsageError; // bad input: exit 2
 
 const char* kUsage =
     R"(Usage: accuracy_study [--write-docs DIR] [--reps N] [--size N] [--scenes DIR]
@@ -70,17 +63,6 @@ from the exact image.
   --scene NAME       only this scene (figure_2_10 or an extreme scene's name); repeatable
   --threads N        render each image on N threads, 1..256 (default 1, Listing 2-2 itself)
 )";
-
-int ParseInt(const std::string& option, const std::string& text, int low, int high) {
-    if (text.empty() || text.size() > 5 ||
-        text.find_first_not_of("0123456789") != std::string::npos)
-        throw StudyError(option + " '" + text + "': expected a whole number");
-    const int value = std::stoi(text);
-    if (value < low || value > high)
-        throw StudyError(option + " '" + text + "': must be " + std::to_string(low) + ".." +
-                         std::to_string(high));
-    return value;
-}
 
 StudyOptions ParseOptions(int argc, char** argv) {
     StudyOptions options;
@@ -409,37 +391,6 @@ Canvas ErrorMap(const Canvas& image, const Canvas& exact, const Canvas& used_exa
                             map.PutPixel(Sx + dx - Cw / 2, Ch - Ch / 2 - 1 - (Sy + dy),
                                          input ? kInputRounding : kArithmetic);
     return map;
-}
-
-struct Machine {
-    std::string cpu, compiler, flags;
-    int logical_cpus = 0;
-};
-
-Machine ThisMachine() {
-    Machine machine;
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpuinfo, line)) {
-        if (line.rfind("processor", 0) == 0)
-            machine.logical_cpus++;
-        if (machine.cpu.empty() && line.rfind("model name", 0) == 0) {
-            const std::size_t colon = line.find(':');
-            if (colon != std::string::npos)
-                machine.cpu = line.substr(line.find_first_not_of(' ', colon + 1));
-        }
-    }
-    if (machine.cpu.empty())
-        machine.cpu = "unknown (no model name in /proc/cpuinfo)";
-#if defined(__clang__)
-    machine.compiler = "clang++ " __clang_version__;
-#elif defined(__GNUC__)
-    machine.compiler = "g++ " __VERSION__;
-#else
-    machine.compiler = "an unknown compiler";
-#endif
-    machine.flags = CGFS_CXX_FLAGS;
-    return machine;
 }
 
 void PrintTable(std::ostream& out, const SceneResult& r) {
@@ -981,26 +932,6 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
 }
 
 // Writes through a temporary file in the same folder, so a failure leaves no half-written page.
-void WriteText(const fs::path& path, const std::string& text) {
-    const fs::path temporary = path.string() + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw WriteError(path.string() + ": cannot write");
-        }
-    }
-    std::error_code error;
-    fs::rename(temporary, path, error);
-    if (error) {
-        fs::remove(temporary, error);
-        throw WriteError(path.string() + ": " + error.message());
-    }
-}
-
 void WriteDocs(const fs::path& dir, const std::vector<SceneResult>& results,
                const StudyOptions& options) {
     for (const SceneResult& r : results) {

@@ -13,7 +13,7 @@ if(CGFS_TSAN)
   return()
 endif()
 add_executable(chapter02_tests main.cpp ${test_sources})
-target_link_libraries(chapter02_tests PRIVATE chapter02 doctest::doctest PkgConfig::stb)
+target_link_libraries(chapter02_tests PRIVATE chapter02 cgfs_bench doctest::doctest PkgConfig::stb)
 target_compile_definitions(chapter02_tests PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(chapter02_tests ADD_LABELS 1)

@@ -1,0 +1,33 @@
+#pragma once
+// The steps of docs/performance.md's ladder, from Listing 2-2 in double to the fastest exact
+// image, each a render of its own; the benchmark times them and tests/test_performance_doc.cpp
+// re-renders the page's image claims with the same steps.
+
+#include "canvas.h"
+#include "scene.h"
+#include "variants/decimal.h"
+
+#include <string>
+#include <vector>
+
+namespace cgfs {
+
+struct LadderStep {
+    std::string name;    // as the page names it, e.g. "exact: + footprints"
+    std::string summary; // what the step adds, in a line
+    bool exact;          // an exact image (else double/book's), which its image must equal
+    void (*render)(const Scene&, Canvas&, const SceneDecimals*);
+};
+
+// In the page's order.
+const std::vector<LadderStep>& Ladder();
+
+// The step named so; throws std::invalid_argument for any other name.
+const LadderStep& LadderStepNamed(const std::string& name);
+
+// The reference each step's image is compared with: Listing 2-2 in double/book on one
+// thread, or RenderExact.
+void RenderReference(const LadderStep& step, const Scene& scene, Canvas& canvas,
+                     const SceneDecimals* decimals);
+
+} // namespace cgfs
