@@ -22,9 +22,7 @@ template <typename T> struct CacheLineAllocator {
     T* allocate(std::size_t n) {
         return static_cast<T*>(::operator new(Bytes(n), std::align_val_t(kCacheLine)));
     }
-    void deallocate(T* p, std::size_t n) {
-        ::operator delete(p, Bytes(n), std::align_val_t(kCacheLine));
-    }
+    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(kCacheLine)); }
     friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
 };
 
