@@ -407,7 +407,10 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
     {
         const fs::path out =
             fs::temp_directory_path() / ("cgfs-performance-" + std::to_string(getpid()) + ".ppm");
-        const std::string scene = (root / "bench/scenes/random_2000.scene").string();
+        // --quick checks the tool, not the numbers: the small scene keeps it quick.
+        const std::string scene = (root / (quick ? "chapter02_basic/scenes/figure_2_10.scene"
+                                                 : "bench/scenes/random_2000.scene"))
+                                      .string();
         const std::string size = std::to_string(r.whole_size) + "x" + std::to_string(r.whole_size);
         const auto run = [&](const std::string& precision, int threads) {
             return [&, precision, threads] {

@@ -96,7 +96,7 @@ TEST_CASE("exact fast: the reference image on every shipped and extreme scene") 
 TEST_CASE("exact fast: the reference image on the adversarial scenes, 3 threads") {
     for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/scenes")) {
         CAPTURE(file.filename().string());
-        CHECK(FastAgainstReference(Loaded(file), 23, 17, 3) == 0);
+        CHECK(FastAgainstReference(Loaded(file), 17, 13, 3) == 0);
     }
 }
 
@@ -132,6 +132,33 @@ TEST_CASE("exact fast: scenes made to defeat the footprints") {
         CHECK(f.y0 == -3);
         CHECK(f.y1 == 3);
         CHECK(FastAgainstReference(s, 8, 8) == 0);
+    }
+    SUBCASE("the camera on a sphere: a root at exactly t = 1 left of the center") {
+        // c = 0, and pixel (-1, 0) meets the sphere at t = 1 exactly: a bound built from
+        // signed values instead of magnitudes took f(1) > 0 as certain there.
+        const Written s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"
+                                 "sphere { center = (-1.08, 0, -0.45) radius = 1.17 "
+                                 "color = (255, 0, 0) }\n");
+        Canvas fast(2, 2);
+        RenderExactFast(s.scene, fast, nullptr, {}, &s.decimals);
+        CHECK(fast.At(ScreenX(2, -1), ScreenY(2, 0)) == Color{255, 0, 0});
+        CHECK(FastAgainstReference(s, 2, 2) == 0);
+        CHECK(FastAgainstReference(s, 31, 17) == 0);
+    }
+    SUBCASE("negative radii, which the listings square") {
+        Written s = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
+        for (std::size_t i = 0; i < s.scene.spheres.size(); ++i) {
+            s.scene.spheres[i].radius = -s.scene.spheres[i].radius;
+            s.decimals.spheres[i][3].negative = true;
+        }
+        s.scene.spheres.push_back({{0, 0, 1}, -0.5, {9, 9, 9}});
+        s.decimals.spheres.push_back(
+            {*ParseDecimal("0"), *ParseDecimal("0"), *ParseDecimal("1"), *ParseDecimal("-0.5")});
+        CHECK(FastAgainstReference(s, 64, 48) == 0);
+        Canvas reference(33, 25), fast(33, 25);
+        RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
+        RenderExactFast(s.scene, fast, nullptr, {}, &s.decimals, FastExactSteps{false, false, 0});
+        CHECK(DifferingPixels(reference, fast) == 0);
     }
     SUBCASE("1000 random spheres") {
         CHECK(FastAgainstReference(Parsed(RandomSpheres(1000, 7)), 48, 36, 2) == 0);

@@ -14,8 +14,11 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cfenv>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
 #include <vector>
 
 using namespace cgfs;
@@ -95,6 +98,41 @@ TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") 
                                           throw std::bad_alloc();
                                   }),
                     std::bad_alloc);
+}
+
+TEST_CASE("parallel render: the kept threads survive a throwing progress and two callers") {
+    // A progress report that throws reaches the caller, and the next job runs whole.
+    CHECK_THROWS_AS(
+        ForEachIndex(100, RenderControl{2, [](double) { throw std::runtime_error("x"); }, nullptr},
+                     [](int, int) {}),
+        std::runtime_error);
+    std::atomic<int> tasks{0};
+    ForEachIndex(100, RenderControl{2, nullptr, nullptr}, [&](int, int) { ++tasks; });
+    CHECK(tasks.load() == 100);
+    // Two threads that each render on two threads take turns, and every task runs once.
+    std::atomic<int> both{0};
+    const auto caller = [&] {
+        for (int k = 0; k < 50; ++k)
+            ForEachIndex(20, RenderControl{2, nullptr, nullptr}, [&](int, int) { ++both; });
+    };
+    std::thread a(caller), b(caller);
+    a.join();
+    b.join();
+    CHECK(both.load() == 2 * 50 * 20);
+}
+
+TEST_CASE("parallel render: the workers round as the caller does") {
+    const int caller = std::fegetround();
+    std::fesetround(FE_UPWARD);
+    std::atomic<int> upward{0};
+    ForEachIndex(8, RenderControl{2, nullptr, nullptr},
+                 [&](int, int) { upward += std::fegetround() == FE_UPWARD; });
+    std::fesetround(caller);
+    std::atomic<int> same{0};
+    ForEachIndex(8, RenderControl{2, nullptr, nullptr},
+                 [&](int, int) { same += std::fegetround() == caller; });
+    CHECK(upward.load() == 8);
+    CHECK(same.load() == 8);
 }
 
 TEST_CASE("progress line: after a second, in place, cleared, and nothing off a terminal") {

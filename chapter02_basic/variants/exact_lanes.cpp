@@ -7,7 +7,7 @@ namespace cgfs {
 FilterArrays::FilterArrays(const std::vector<ExactFilter::FilterSphere>& spheres,
                            const ExactNumbers& numbers) {
     for (const std::array<mpq_class, 4>& sphere : numbers.spheres)
-        beyond.push_back(sphere[2] - sphere[3] > numbers.d);
+        beyond.push_back(sphere[2] - abs(sphere[3]) > numbers.d);
     for (const ExactFilter::FilterSphere& f : spheres) {
         cx.push_back(f.cx);
         cy.push_back(f.cy);

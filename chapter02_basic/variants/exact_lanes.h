@@ -15,7 +15,7 @@ constexpr int kLanes = 8;
 // loads into every lane at once.
 struct FilterArrays {
     LineVector<double> cx, cy, cz, abs_cx, abs_cy, abs_cz, r2, c, abs_c;
-    // 1 when the sphere lies wholly beyond the projection plane, cz - r > d exactly: every
+    // 1 when the sphere lies wholly beyond the projection plane, cz - |r| > d exactly: every
     // point of it has z > d, so every root has t > 1 and TraceRay's range asks nothing.
     LineVector<char> beyond;
     FilterArrays(const std::vector<ExactFilter::FilterSphere>& spheres,

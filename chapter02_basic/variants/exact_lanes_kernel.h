@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 namespace cgfs {
@@ -57,7 +58,10 @@ template <int W> struct Lanes {
     [[gnu::always_inline]] static V Select(const M& m, const V& a, const V& b) {
         return (V)((m & (M)a) | (~m & (M)b));
     }
-    [[gnu::always_inline]] static V Abs(const V& v) { return (V)((M)v & ~(M)Splat(-0.0)); }
+    // Clears the sign bit. (A mask made from Splat(-0.0) would not do: +0.0 + -0.0 is +0.0.)
+    [[gnu::always_inline]] static V Abs(const V& v) {
+        return (V)((M)v & (M{} + std::numeric_limits<std::int64_t>::max()));
+    }
     // Folds the halves together, a few vector instructions rather than a loop over lanes.
     [[gnu::always_inline]] static bool Any(const M& m) {
         if constexpr (W == 2) {

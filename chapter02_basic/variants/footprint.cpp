@@ -71,9 +71,8 @@ class TangentBound {
 
 // Narrows the span to the tangent bound where exact checks prove it, starting from the
 // double estimate of the tangents; the span stays as it is where they do not.
-Span Narrowed(Span span, const mpq_class& wc, int w2, const std::array<mpq_class, 4>& sphere,
+Span Narrowed(Span span, const mpq_class& wc, int w2, const mpq_class& cz, const mpq_class& r,
               const mpq_class& step) {
-    const mpq_class &cz = sphere[2], &r = sphere[3];
     if (!(cz * cz > r * r) || span.lo > span.hi)
         return span;
     const TangentBound bound(wc, cz, r, w2, step);
@@ -107,7 +106,8 @@ Span Narrowed(Span span, const mpq_class& wc, int w2, const std::array<mpq_class
 Footprint FootprintOf(const std::array<mpq_class, 4>& sphere, const mpq_class& Vw,
                       const mpq_class& Vh, const mpq_class& d, int Cw, int Ch) {
     const Span columns{-(Cw / 2), (Cw + 1) / 2 - 1}, rows{-(Ch / 2), (Ch + 1) / 2 - 1};
-    const mpq_class &cz = sphere[2], &r = sphere[3];
+    const mpq_class& cz = sphere[2];
+    const mpq_class r = abs(sphere[3]); // the listings use r * r only
     // Every point at t >= 1 has z >= d: a sphere below z = d is never hit.
     const mpq_class t_hi = (cz + r) / d;
     const mpq_class lowest = (cz - r) / d;
@@ -116,18 +116,18 @@ Footprint FootprintOf(const std::array<mpq_class, 4>& sphere, const mpq_class& V
         return {};
     Span x = columns, y = rows;
     if (sgn(Vw) > 0)
-        x = Narrowed(SlabSpan(sphere[0], r, t_lo, t_hi, Vw, Cw, columns), sphere[0], 1, sphere,
+        x = Narrowed(SlabSpan(sphere[0], r, t_lo, t_hi, Vw, Cw, columns), sphere[0], 1, cz, r,
                      Vw / (Cw * d));
     if (sgn(Vh) > 0)
-        y = Narrowed(SlabSpan(sphere[1], r, t_lo, t_hi, Vh, Ch, rows), sphere[1], 1, sphere,
+        y = Narrowed(SlabSpan(sphere[1], r, t_lo, t_hi, Vh, Ch, rows), sphere[1], 1, cz, r,
                      Vh / (Ch * d));
     Footprint f{x.lo, x.hi, y.lo, y.hi, x.lo + y.lo, x.hi + y.hi, x.lo - y.hi, x.hi - y.lo};
     // Square pixels (Vw / Cw = Vh / Ch): D_x + D_y = (x + y) Vw / Cw, and likewise x - y.
     if (sgn(Vw) > 0 && Vw * Ch == Vh * Cw && !f.Empty()) {
         const mpq_class step = Vw / (Cw * d);
-        const Span sum = Narrowed({f.sum0, f.sum1}, sphere[0] + sphere[1], 2, sphere, step);
+        const Span sum = Narrowed({f.sum0, f.sum1}, sphere[0] + sphere[1], 2, cz, r, step);
         const Span difference =
-            Narrowed({f.difference0, f.difference1}, sphere[0] - sphere[1], 2, sphere, step);
+            Narrowed({f.difference0, f.difference1}, sphere[0] - sphere[1], 2, cz, r, step);
         f.sum0 = sum.lo, f.sum1 = sum.hi;
         f.difference0 = difference.lo, f.difference1 = difference.hi;
     }

@@ -18,12 +18,13 @@ struct Footprint {
     bool Empty() const { return x0 > x1 || y0 > y1 || sum0 > sum1 || difference0 > difference1; }
     // Might the box [xa, xb] x [ya, yb] hold a pixel of the footprint?
     bool Meets(int xa, int xb, int ya, int yb) const {
-        return xa <= x1 && xb >= x0 && ya <= y1 && yb >= y0 && xa + ya <= sum1 && xb + yb >= sum0 &&
-               xa - yb <= difference1 && xb - ya >= difference0;
+        return !Empty() && xa <= x1 && xb >= x0 && ya <= y1 && yb >= y0 && xa + ya <= sum1 &&
+               xb + yb >= sum0 && xa - yb <= difference1 && xb - ya >= difference0;
     }
 };
 
-// The footprint of the sphere (center x, y, z, radius, as ExactNumbers holds it) on a
+// The footprint of the sphere (center x, y, z, radius, as ExactNumbers holds it; a negative
+// radius is taken as its magnitude, as the listings' r * r take it) on a
 // Cw x Ch canvas for the viewport Vw x Vh at distance d > 0, clipped to the canvas. The
 // whole canvas when nothing smaller is proven (a camera inside the sphere, a sphere
 // reaching behind the camera, Vw or Vh not positive).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cfenv>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -55,37 +56,39 @@ class WorkerPool {
             t.join();
     }
 
+    // Held by the caller from before Start until after Wait: one job at a time.
+    std::mutex& JobMutex() { return job_mutex_; }
+
     // Runs job(w) for every w in [from, to) on the pool's threads and returns at once;
-    // Wait() returns when all have returned. One job at a time (job_mutex_). Throws
-    // std::system_error when a thread cannot start.
+    // Wait() returns when all have returned. Throws std::system_error (or std::bad_alloc)
+    // when a thread cannot start; then no job has begun, and the threads that did start
+    // wait for the next one.
     void Start(int from, int to, const std::function<void(int)>& job) {
-        job_lock_ = std::unique_lock<std::mutex>(job_mutex_);
-        {
-            const std::lock_guard<std::mutex> lock(mutex_);
-            while (static_cast<int>(threads_.size()) < to - from) {
-                const int index = static_cast<int>(threads_.size());
-                threads_.emplace_back([this, index] { Loop(index); });
-            }
-            job_ = &job;
-            from_ = from, to_ = to;
-            remaining_ = static_cast<int>(threads_.size());
-            ++generation_;
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (static_cast<int>(threads_.size()) < to - from) {
+            const int index = static_cast<int>(threads_.size());
+            const std::uint64_t now = generation_.load();
+            threads_.emplace_back([this, index, now] { Loop(index, now); });
         }
+        job_ = &job;
+        from_ = from, to_ = to;
+        remaining_ = static_cast<int>(threads_.size());
+        ++generation_;
+        lock.unlock();
         wake_.notify_all();
     }
 
     void Wait() {
         std::unique_lock<std::mutex> lock(mutex_);
         done_.wait(lock, [&] { return remaining_.load() == 0; });
-        lock.unlock();
-        job_lock_.unlock();
+        job_ = nullptr;
     }
 
   private:
     static constexpr auto kSpin = std::chrono::milliseconds(20);
 
-    void Loop(int index) {
-        std::uint64_t seen = 0;
+    // Thread `index`, which joined the pool at generation `seen`.
+    void Loop(int index, std::uint64_t seen) {
         for (;;) {
             const auto until = std::chrono::steady_clock::now() + kSpin;
             while (generation_.load() == seen && std::chrono::steady_clock::now() < until)
@@ -112,8 +115,7 @@ class WorkerPool {
         }
     }
 
-    std::mutex job_mutex_; // held from Start to Wait
-    std::unique_lock<std::mutex> job_lock_;
+    std::mutex job_mutex_;
     std::mutex mutex_; // guards what follows but the atomics
     std::condition_variable wake_, done_;
     std::vector<std::thread> threads_;
@@ -154,8 +156,12 @@ void ForEachIndex(int count, const RenderControl& control,
     const auto stop = [&] {
         return failed.load() || (control.cancel != nullptr && control.cancel->load());
     };
+    // The pool's threads round as this one does (ExactFilter::Applies checks this one's).
+    const int rounding = std::fegetround();
     const std::function<void(int)> work = [&](int worker) {
         in_pool_work = true;
+        const int own_rounding = std::fegetround();
+        std::fesetround(rounding);
         try {
             for (int i = next++; i < end && !stop(); i = next++) {
                 task(worker, i);
@@ -167,24 +173,36 @@ void ForEachIndex(int count, const RenderControl& control,
                 error = std::current_exception();
             failed = true;
         }
+        std::fesetround(own_rounding);
         in_pool_work = false;
     };
     // The pool's threads do the work; this one reports progress or sleeps. (Working here
     // too, it would often share a processor with a pool thread that the system has not
     // yet moved away.)
     const int threads = std::max(1, control.threads);
-    try {
-        Pool().Start(0, threads, work);
-    } catch (const std::system_error&) {
-        throw std::bad_alloc(); // no thread: the machine is out of resources, reported as memory
-    }
-    if (control.progress) {
-        while (done.load() < end - first && !stop()) {
-            control.progress(static_cast<double>(done.load()) / (end - first));
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    {
+        const std::lock_guard<std::mutex> one_job(Pool().JobMutex());
+        try {
+            Pool().Start(0, threads, work);
+        } catch (const std::system_error&) {
+            throw std::bad_alloc(); // no thread: out of resources, reported as memory
+        }
+        // Whatever happens here, the workers stop and are waited for before this frame goes.
+        struct Waiting {
+            ~Waiting() { Pool().Wait(); }
+        } waiting;
+        try {
+            if (control.progress) {
+                while (done.load() < end - first && !stop()) {
+                    control.progress(static_cast<double>(done.load()) / (end - first));
+                    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+                }
+            }
+        } catch (...) {
+            failed = true;
+            throw;
         }
     }
-    Pool().Wait();
     if (error)
         std::rethrow_exception(error);
     if (control.cancel != nullptr && control.cancel->load() && done.load() < end - first)
