@@ -1,7 +1,7 @@
 #pragma once
 // The body of TraceLanes for vectors of W doubles, included by one file per instruction set,
 // each compiled for its own (exact_lanes.cpp, exact_lanes_avx2.cpp, exact_lanes_avx512.cpp):
-// GCC compiles a comparison of vectors wider than the target's registers lane by lane.
+// GCC compiles a comparison of vectors wider than the registers it compiles for lane by lane.
 
 #include "exact_filter_bounds.h"
 #include "exact_lanes.h"
