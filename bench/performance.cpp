@@ -502,10 +502,10 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
                      const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
                      std::size_t at = 0;
                      while (at < bytes.size()) {
-                         const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
-                         if (n <= 0)
+                         const ssize_t written = ::write(fd, bytes.data() + at, bytes.size() - at);
+                         if (written <= 0)
                              break;
-                         at += static_cast<std::size_t>(n);
+                         at += static_cast<std::size_t>(written);
                      }
                      ::close(fd);
                  },
@@ -536,11 +536,6 @@ double MsOf(const std::vector<LadderRow>& rows, const std::string& name) {
     throw std::logic_error("no ladder step " + name);
 }
 
-void LadderTable(std::ostream& md, const std::vector<LadderRow>& rows);
-
-// A line under a ladder whose two-thread exact step is no faster than one thread.
-void ThreadsNote(std::ostream& md, const std::vector<LadderRow>& rows);
-
 void LadderTable(std::ostream& md, const std::vector<LadderRow>& rows) {
     md << "| step | what it adds | ms per frame | faster than the step before | faster than "
           "double/book |\n|---|---|---:|---:|---:|\n";
@@ -550,6 +545,7 @@ void LadderTable(std::ostream& md, const std::vector<LadderRow>& rows) {
            << Ratio(rows[0].ms / rows[i].ms) << " |\n";
 }
 
+// A line under a ladder whose two-thread exact step is no faster than one thread.
 void ThreadsNote(std::ostream& md, const std::vector<LadderRow>& rows) {
     const double one = MsOf(rows, "exact: widest lanes"), two = MsOf(rows, "exact: 2 threads");
     if (two >= one)
@@ -682,10 +678,11 @@ std::string Markdown(const Results& r, const Options& options) {
           "listing's loop body scales; so does the exact image with every tile testing "
           "every sphere, once each thread's data sat on cache lines of its own "
           "(`cache_lines.h`). The exact image with footprints, whose frame is a few "
-          "milliseconds of short kernel calls, barely scales on this machine: with two "
-          "threads each kernel call took about as long as the two did on one, and the "
-          "shared data these calls read was not the cause (copying it per thread changed "
-          "nothing). That is left open.\n\n"
+          "milliseconds, does not scale on this machine: timed inside the render, each of two "
+          "threads is busy about as long as one thread alone, for half the bands. Leaving "
+          "out only the four-corner tiles, or only the footprints, it scales again (about "
+          "1.5x and 1.6x); per-thread copies of the shared arrays changed nothing. The "
+          "cause is not found.\n\n"
        << SeriesTable(
               r.by_threads, "threads", [](double x) { return Fixed(x, 0); }, "x");
 
