@@ -674,15 +674,15 @@ std::string Markdown(const Results& r, const Options& options) {
        << "Figure 2-10 at " << r.threads_size << " x " << r.threads_size << "; the machine has "
        << r.machine.logical_cpus
        << " hardware threads. Each thread count renders into a canvas of its own, and the "
-          "threads are kept between renders (`WorkerPool` in `parallel_render.cpp`). The "
-          "listing's loop body scales; so does the exact image with every tile testing "
-          "every sphere, once each thread's data sat on cache lines of its own "
-          "(`cache_lines.h`). The exact image with footprints, whose frame is a few "
-          "milliseconds, does not scale on this machine: timed inside the render, each of two "
-          "threads is busy about as long as one thread alone, for half the bands. Leaving "
-          "out only the four-corner tiles, or only the footprints, it scales again (about "
-          "1.5x and 1.6x); per-thread copies of the shared arrays changed nothing. The "
-          "cause is not found.\n\n"
+          "threads are kept between renders (`WorkerPool` in `parallel_render.cpp`). Each "
+          "thread takes a contiguous share of the bands of rows and, its own done, helps "
+          "another from the far end of that one (`shares.h`). Handed out one band at a time, "
+          "neighbouring bands went to both threads, and the exact image, whose frame is a few "
+          "milliseconds, ran no faster on two threads than on one: timed inside the render, "
+          "each thread was busy as long as one thread alone, for half the bands. Writing each "
+          "band into a buffer of the thread's own instead of the canvas made it scale, and so "
+          "do contiguous shares: the time went to the canvas's memory near the bands' edges, "
+          "written by both cores.\n\n"
        << SeriesTable(
               r.by_threads, "threads", [](double x) { return Fixed(x, 0); }, "x");
 

@@ -6,6 +6,7 @@
 #include "program/scene_file.h"
 #include "render.h"
 #include "variants/parallel_render.h"
+#include "variants/shares.h"
 #include "variants/variant.h"
 #include "variants/views.h"
 
@@ -98,6 +99,25 @@ TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") 
                                           throw std::bad_alloc();
                                   }),
                     std::bad_alloc);
+}
+
+TEST_CASE("parallel render: each worker keeps to its own run, then helps from the back") {
+    // 10 indices, 3 workers: shares [0, 3), [3, 6), [6, 10).
+    Shares shares(10, 3);
+    CHECK(shares.Next(1) == 3);
+    std::vector<int> first;
+    for (int i = shares.Next(0); i >= 0; i = shares.Next(0))
+        first.push_back(i);
+    // Its own in order; then the back of the fullest share (the first of equals).
+    CHECK(first == std::vector<int>{0, 1, 2, 9, 8, 5, 7, 4, 6});
+    CHECK(shares.Next(1) == -1);
+    CHECK(shares.Next(2) == -1);
+    // More workers than indices (only workers 3 and 6 own one), and no index at all.
+    Shares few(2, 7);
+    CHECK(few.Next(0) == 0);
+    CHECK(few.Next(6) == 1);
+    CHECK(few.Next(3) == -1);
+    CHECK(Shares(0, 2).Next(1) == -1);
 }
 
 TEST_CASE("parallel render: the kept threads survive a throwing progress and two callers") {

@@ -1,5 +1,7 @@
 #include "parallel_render.h"
 
+#include "shares.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cfenv>
@@ -17,12 +19,10 @@ namespace cgfs {
 
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column) {
-    // Bands of adjacent columns, handed out from both ends in turn: two threads at work at
-    // once are then far apart and seldom write one cache line of a row, which costs both.
+    // Bands of adjacent columns, so that two threads seldom write one cache line of a row.
     constexpr int kBand = 32;
     const int first = -Cw / 2, bands = (Cw + kBand - 1) / kBand;
-    ForEachIndex(bands, control, [&](int worker, int i) {
-        const int band = i % 2 == 0 ? i / 2 : bands - 1 - i / 2;
+    ForEachIndex(bands, control, [&](int worker, int band) {
         for (int x = first + band * kBand; x < first + std::min(Cw, (band + 1) * kBand); x++)
             column(worker, x);
     });
@@ -82,6 +82,12 @@ class WorkerPool {
         std::unique_lock<std::mutex> lock(mutex_);
         done_.wait(lock, [&] { return remaining_.load() == 0; });
         job_ = nullptr;
+    }
+
+    // Whether all have returned, waiting at most `most` for it.
+    bool Done(std::chrono::milliseconds most) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        return done_.wait_for(lock, most, [&] { return remaining_.load() == 0; });
     }
 
   private:
@@ -149,7 +155,9 @@ void ForEachIndex(int count, const RenderControl& control,
             control.progress(1.0);
         return;
     }
-    std::atomic<int> next{first}, done{0};
+    const int threads = std::max(1, control.threads);
+    Shares shares(end - first, threads);
+    std::atomic<int> done{0};
     std::atomic<bool> failed{false};
     std::exception_ptr error;
     std::mutex error_mutex;
@@ -163,8 +171,8 @@ void ForEachIndex(int count, const RenderControl& control,
         const int own_rounding = std::fegetround();
         std::fesetround(rounding);
         try {
-            for (int i = next++; i < end && !stop(); i = next++) {
-                task(worker, i);
+            for (int i = shares.Next(worker); i >= 0 && !stop(); i = shares.Next(worker)) {
+                task(worker, first + i);
                 ++done;
             }
         } catch (...) {
@@ -179,7 +187,6 @@ void ForEachIndex(int count, const RenderControl& control,
     // The pool's threads do the work; this one reports progress or sleeps. (Working here
     // too, it would often share a processor with a pool thread that the system has not
     // yet moved away.)
-    const int threads = std::max(1, control.threads);
     {
         const std::lock_guard<std::mutex> one_job(Pool().JobMutex());
         try {
@@ -192,12 +199,10 @@ void ForEachIndex(int count, const RenderControl& control,
             ~Waiting() { Pool().Wait(); }
         } waiting;
         try {
-            if (control.progress) {
-                while (done.load() < end - first && !stop()) {
+            // Woken as soon as the work ends, not at the next report.
+            if (control.progress)
+                while (!Pool().Done(std::chrono::milliseconds(50)))
                     control.progress(static_cast<double>(done.load()) / (end - first));
-                    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-                }
-            }
         } catch (...) {
             failed = true;
             throw;

@@ -13,8 +13,9 @@
 
 namespace cgfs {
 
-// Calls task(worker, i) once for every i in [0, count), shared out one at a time among
-// control.threads workers (worker is 0..threads-1); on this thread alone when there is one
+// Calls task(worker, i) once for every i in [0, count) on control.threads workers (worker is
+// 0..threads-1), each taking the indices of its own contiguous share in order and then helping
+// the others from the far end of theirs; on this thread alone when there is one
 // and no progress to report. Reports progress and honors cancel between tasks. An exception
 // in a worker, or a thread that cannot start (as std::bad_alloc), is rethrown here.
 void ForEachIndex(int count, const RenderControl& control,
