@@ -2,11 +2,12 @@
 // extreme and adversarial scene at several sizes, and on scenes made to defeat the
 // footprints; and the footprints themselves against the pixels each sphere truly covers.
 
-#include "program/scene_file.h"
 #include "variants/exact_lanes.h"
 #include "variants/exact_rational.h"
 #include "variants/exact_render.h"
 #include "variants/footprint.h"
+
+#include "written_scene.h"
 
 #include <doctest/doctest.h>
 
@@ -20,38 +21,12 @@ using namespace cgfs;
 
 namespace {
 
-struct Written {
-    Scene scene;
-    SceneDecimals decimals;
-};
-
-Written Parsed(const std::string& text) {
-    ScenePlaces places;
-    Scene scene = ParseScene(text, "test.scene", &places);
-    return {scene, DecimalsOf(places)};
-}
-
-Written Loaded(const std::filesystem::path& file) {
-    ScenePlaces places;
-    Scene scene = LoadSceneFile(file.string(), &places);
-    return {scene, DecimalsOf(places)};
-}
-
 // How many pixels of the fast image differ from the reference's, on Cw x Ch.
 long FastAgainstReference(const Written& s, int Cw, int Ch, int threads = 1) {
     Canvas reference(Cw, Ch), fast(Cw, Ch);
     RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
     RenderExactFast(s.scene, fast, nullptr, RenderControl{threads, nullptr, nullptr}, &s.decimals);
     return DifferingPixels(reference, fast);
-}
-
-std::vector<std::filesystem::path> ScenesIn(const std::string& dir) {
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        if (entry.path().extension() == ".scene")
-            files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
 }
 
 std::string SphereText(double x, double y, double z, double r, int k) {
@@ -77,10 +52,7 @@ std::string RandomSpheres(int n, unsigned seed) {
 } // namespace
 
 TEST_CASE("exact fast: the reference image on every shipped and extreme scene") {
-    const std::string root = CGFS_SOURCE_DIR "/chapter02_basic/scenes";
-    std::vector<std::filesystem::path> files = ScenesIn(root);
-    for (const auto& file : ScenesIn(root + "/extreme"))
-        files.push_back(file);
+    const std::vector<std::filesystem::path> files = ShippedScenes();
     REQUIRE(files.size() == 17);
     for (const auto& file : files) {
         const Written s = Loaded(file);

@@ -1,6 +1,7 @@
 #include "exact_filter.h"
 
 #include "exact_filter_bounds.h"
+#include "exact_filter_terms.h"
 
 #include <gmpxx.h>
 
@@ -19,6 +20,7 @@ static_assert(FLT_EVAL_METHOD == 0, "double expressions must be evaluated in dou
 namespace cgfs {
 
 using namespace filter_bounds;
+using namespace filter_terms;
 
 namespace {
 
@@ -26,15 +28,6 @@ namespace {
 bool InRange(double v) {
     const double m = std::fabs(v);
     return m == 0 || (m >= 0x1p-100 && m <= 0x1p100);
-}
-
-// The sign of v when |v - exact| <= error is certain to give the exact sign, else 0.
-int CertainSign(double v, double error) {
-    if (v > error)
-        return 1;
-    if (v < -error)
-        return -1;
-    return 0;
 }
 
 // c, exact, is 0 or at least 2^-304 in magnitude, so that its double is normal and no
@@ -93,76 +86,9 @@ ExactFilter::Ray ExactFilter::RayOf(int x, int y) const {
     return ray;
 }
 
-namespace {
-
-struct Bounded {
-    double value, error; // |value - exact| <= error
-};
-
-// A value and M, the same tree on the leaves' absolute values: eps(k) M bounds its error
-// (the lemma).
-struct Term {
-    double value, M;
-};
-
-// beta = <C, D>, k = 7.
-template <typename Sphere, typename Ray> Term BetaOf(const Sphere& f, const Ray& ray) {
-    return {(f.cx * ray.Dx + f.cy * ray.Dy) + f.cz * ray.Dz,
-            (f.abs_cx * ray.abs_Dx + f.abs_cy * ray.abs_Dy) + f.abs_cz * ray.abs_Dz};
-}
-
-// f(1) = a - 2 beta + c, k = 11 (c is a leaf of depth 2).
-template <typename Sphere, typename Ray>
-int SignF1(const Sphere& f, const Ray& ray, const Term& beta) {
-    return CertainSign((ray.a - 2 * beta.value) + f.c, eps(kF1) * ((ray.a + 2 * beta.M) + f.abs_c));
-}
-
-// beta - a, k = 10: the vertex beta / a against t = 1.
-template <typename Ray> int SignBetaMinusA(const Ray& ray, const Term& beta) {
-    return CertainSign(beta.value - ray.a, eps(kBetaMinusA) * (beta.M + ray.a));
-}
-
-// disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 16.
-template <typename Sphere, typename Ray> Bounded LagrangeDisc(const Sphere& f, const Ray& ray) {
-    const double X = f.cy * ray.Dz - f.cz * ray.Dy,
-                 abs_X = f.abs_cy * ray.abs_Dz + f.abs_cz * ray.abs_Dy;
-    const double Y = f.cz * ray.Dx - f.cx * ray.Dz,
-                 abs_Y = f.abs_cz * ray.abs_Dx + f.abs_cx * ray.abs_Dz;
-    const double Z = f.cx * ray.Dy - f.cy * ray.Dx,
-                 abs_Z = f.abs_cx * ray.abs_Dy + f.abs_cy * ray.abs_Dx;
-    const double ar2 = ray.a * f.r2;
-    const double cross2 = (X * X + Y * Y) + Z * Z;
-    const double abs_cross2 = (abs_X * abs_X + abs_Y * abs_Y) + abs_Z * abs_Z;
-    return {ar2 - cross2, eps(kDisc) * (ar2 + abs_cross2)};
-}
-
-// disc = beta^2 - a c first (k = 16, cheap); Lagrange's form when that is too close.
-template <typename Sphere, typename Ray>
-int SignDisc(const Sphere& f, const Ray& ray, const Term& beta) {
-    const int sdisc = CertainSign(beta.value * beta.value - ray.a * f.c,
-                                  eps(kDisc) * (beta.M * beta.M + ray.a * f.abs_c));
-    if (sdisc != 0)
-        return sdisc;
-    const Bounded disc = LagrangeDisc(f, ray);
-    return CertainSign(disc.value, disc.error);
-}
-
-// N = beta + s sqrt(disc) and a bound on its error (docs/exact.md, "Comparing roots").
-template <typename Sphere, typename Ray>
-Bounded NumeratorOf(const Sphere& f, const Ray& ray, const Term& beta, int s) {
-    const Bounded disc = LagrangeDisc(f, ray);
-    const double q = std::sqrt(std::fmax(disc.value, 0.0));
-    // |sqrt(disc~) - sqrt(disc)| <= min(error / sqrt(disc~), sqrt(error)).
-    const double sqrt_error = disc.value > disc.error ? disc.error / q : std::sqrt(disc.error);
-    return {beta.value + s * q,
-            (eps(kBeta) * beta.M + sqrt_error) + 3 * u * (std::fabs(beta.value) + q)};
-}
-
-} // namespace
-
 // The one pass keeps its own inline copy of the helpers' formulas: through them it ran about
 // a fifth slower on Figure 2-10. Sift, for the pixels it leaves undecided, uses the helpers.
-int ExactFilter::Trace(int x, int y) const {
+int ExactFilter::Trace(int x, int y, int* side) const {
     // E1..E3 as the book computes them, D_x and D_y within gamma_3 of the exact ray.
     const double Dx = x * Vw_ / Cw_, Dy = y * Vh_ / Ch_, Dz = d_;
     const double abs_Dx = std::fabs(Dx), abs_Dy = std::fabs(Dy), abs_Dz = std::fabs(Dz);
@@ -177,7 +103,7 @@ int ExactFilter::Trace(int x, int y) const {
         double N, N_error; // N = beta + s sqrt(disc), computed when first compared
         bool have_N;
     };
-    auto disc_of = [&](const FilterSphere& f) -> Bounded {
+    auto disc_of = [&](const FilterSphere& f) -> Bounded<double> {
         // disc = beta^2 - a c = a r^2 - |C x D|^2 (Lagrange's identity), k = 16.
         const double X = f.cy * Dz - f.cz * Dy, abs_X = f.abs_cy * abs_Dz + f.abs_cz * abs_Dy;
         const double Y = f.cz * Dx - f.cx * Dz, abs_Y = f.abs_cz * abs_Dx + f.abs_cx * abs_Dz;
@@ -188,7 +114,7 @@ int ExactFilter::Trace(int x, int y) const {
         return {ar2 - cross2, eps(kDisc) * (ar2 + abs_cross2)};
     };
     auto compute_N = [&](Candidate& cand) {
-        const Bounded disc = disc_of(spheres_[static_cast<std::size_t>(cand.sphere)]);
+        const Bounded<double> disc = disc_of(spheres_[static_cast<std::size_t>(cand.sphere)]);
         const double q = std::sqrt(std::fmax(disc.value, 0.0));
         // |sqrt(disc~) - sqrt(disc)| <= min(error / sqrt(disc~), sqrt(error)).
         const double sqrt_error = disc.value > disc.error ? disc.error / q : std::sqrt(disc.error);
@@ -220,7 +146,7 @@ int ExactFilter::Trace(int x, int y) const {
             int sdisc = CertainSign(beta * beta - a * f.c,
                                     eps(kDisc) * (abs_beta * abs_beta + a * f.abs_c));
             if (sdisc == 0) {
-                const Bounded disc = disc_of(f);
+                const Bounded<double> disc = disc_of(f);
                 sdisc = CertainSign(disc.value, disc.error);
             }
             if (sdisc == 0)
@@ -244,7 +170,19 @@ int ExactFilter::Trace(int x, int y) const {
         }
         best = cand;
     }
+    if (side != nullptr)
+        *side = best.s;
     return best.sphere;
+}
+
+void ExactFilter::SignsOf(int x, int y, std::vector<Signs>& signs) const {
+    const Ray ray = RayOf(x, y);
+    signs.clear();
+    for (const FilterSphere& f : spheres_) {
+        const Term<double> beta = BetaOf(f, ray);
+        signs.push_back({SignDisc(f, ray, beta), SignBeta(beta), SignBetaMinusA(ray, beta),
+                         SignF1(f, ray, beta)});
+    }
 }
 
 void ExactFilter::Sift(int x, int y, std::vector<Contender>& contenders) const {
@@ -252,7 +190,7 @@ void ExactFilter::Sift(int x, int y, std::vector<Contender>& contenders) const {
     contenders.clear();
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
         const FilterSphere& f = spheres_[i];
-        const Term beta = BetaOf(f, ray);
+        const Term<double> beta = BetaOf(f, ray);
         const int offer =
             OfferOf([&] { return SignF1(f, ray, beta); }, [&] { return SignBetaMinusA(ray, beta); },
                     [&] { return SignDisc(f, ray, beta); });
@@ -268,7 +206,7 @@ void ExactFilter::Sift(int x, int y, std::vector<Contender>& contenders) const {
     for (Contender& c : contenders) {
         // [N~ - 2 E_N, N~ + 2 E_N] rounded holds N: E_N >= 3u |N~| covers both roundings.
         const FilterSphere& f = spheres_[static_cast<std::size_t>(c.sphere)];
-        const Bounded N = NumeratorOf(f, ray, BetaOf(f, ray), c.s != 0 ? c.s : -1);
+        const Bounded<double> N = NumeratorOf(f, ray, BetaOf(f, ray), c.s != 0 ? c.s : -1);
         c.low = {N.value - 2 * N.error, 0};
         c.high = {c.s != 0 ? N.value + 2 * N.error : std::numeric_limits<double>::infinity(), 0};
     }

@@ -25,13 +25,22 @@ class ExactFilter {
 
     static constexpr int kUndecided = -2;
     // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,
-    // or kUndecided when some decision is too close to call in double.
-    int Trace(int x, int y) const;
+    // or kUndecided when some decision is too close to call in double; and in `side` the
+    // root it keeps, (beta + side sqrt(disc)) / a.
+    int Trace(int x, int y, int* side = nullptr) const;
 
     // Every decision the filter can make for pixel (x, y), sphere by sphere: the spheres that
     // may still be chosen, in scene order, each with its root when decided and bounds on
     // N = beta + s sqrt(disc) (unscaled); none proven farther than a decided root is kept.
     void Sift(int x, int y, std::vector<Contender>& contenders) const;
+
+    // For the views (docs/views.md): the signs, for pixel (x, y) and each sphere in scene
+    // order, of E11's disc = beta^2 - a c, of beta, of beta - a and of f(1) = a - 2 beta + c;
+    // each 0 when too close to call in double (an exact 0 is always too close).
+    struct Signs {
+        int disc, beta, beta_minus_a, f1;
+    };
+    void SignsOf(int x, int y, std::vector<Signs>& signs) const;
 
     // What the filter computes once per sphere, since the camera is at the origin.
     struct FilterSphere {

@@ -209,6 +209,38 @@ double NearestDouble(const mpq_class& q) {
     return std::fmod(std::ldexp(m, 53), 2) == 0 ? toward_zero : away;
 }
 
+long double NearestLongDouble(const mpq_class& q) {
+    constexpr int P = std::numeric_limits<long double>::digits;
+    static_assert(P <= std::numeric_limits<unsigned long>::digits);
+    if (sgn(q) == 0)
+        return 0;
+    const mpz_class n = abs(q.get_num()), d = q.get_den();
+    // m = floor(|q| 2^k) with exactly P bits, and what is left over, r / d in [0, 1).
+    long k = P - static_cast<long>(mpz_sizeinbase(n.get_mpz_t(), 2)) +
+             static_cast<long>(mpz_sizeinbase(d.get_mpz_t(), 2));
+    mpz_class m, r;
+    for (;;) {
+        const mpz_class scaled_n = k >= 0 ? mpz_class(n << k) : n,
+                        scaled_d = k >= 0 ? d : mpz_class(d << -k);
+        mpz_fdiv_qr(m.get_mpz_t(), r.get_mpz_t(), scaled_n.get_mpz_t(), scaled_d.get_mpz_t());
+        if (mpz_sizeinbase(m.get_mpz_t(), 2) > static_cast<std::size_t>(P))
+            --k;
+        else if (mpz_sizeinbase(m.get_mpz_t(), 2) < static_cast<std::size_t>(P))
+            ++k;
+        else {
+            const int half = cmp(mpz_class(2 * r), scaled_d); // the rest against one half
+            if (half > 0 || (half == 0 && mpz_odd_p(m.get_mpz_t())))
+                ++m;
+            break;
+        }
+    }
+    if (mpz_sizeinbase(m.get_mpz_t(), 2) > static_cast<std::size_t>(P)) // rounded up to 2^P
+        m >>= 1, --k;
+    const long double magnitude =
+        std::ldexp(static_cast<long double>(mpz_get_ui(m.get_mpz_t())), static_cast<int>(-k));
+    return sgn(q) < 0 ? -magnitude : magnitude;
+}
+
 namespace {
 
 // A decimal too large or too small for any finite nonzero double, or of too many digits to
@@ -284,6 +316,17 @@ ExactScene::Pixel ExactScene::PixelOf(int x, int y) const {
     Pixel p{x * Vw_over_Cw_, y * Vh_over_Ch_, 0};
     p.a = p.Dx * p.Dx + p.Dy * p.Dy + d_ * d_;
     return p;
+}
+
+ExactRoot ExactScene::RootOf(int x, int y, int i, int side) const {
+    const Pixel p = PixelOf(x, y);
+    const ExactSphere& sphere = spheres_[static_cast<std::size_t>(i)];
+    ExactRoot root;
+    root.a = p.a;
+    root.beta = sphere.cx * p.Dx + sphere.cy * p.Dy + sphere.cz * d_;
+    root.disc = root.beta * root.beta - p.a * sphere.c;
+    root.s = side;
+    return root;
 }
 
 // Listing 2-4's loop body for one sphere: it replaces *chosen when strictly nearer.

@@ -37,6 +37,8 @@ mpq_class Rational(const Decimal& decimal);
 
 // The double nearest to q, ties to even: what std::from_chars reads a decimal as.
 double NearestDouble(const mpq_class& q);
+// The long double nearest to q, ties to even (for a q whose magnitude a long double can hold).
+long double NearestLongDouble(const mpq_class& q);
 
 // The scene's numbers as exact rationals, in Scene's order (docs/exact.md, "The scene as
 // written"): the decimals as written when there are any, else the doubles themselves.
@@ -61,6 +63,9 @@ class ExactScene {
     // The sphere TraceRay truly chooses for canvas pixel (x, y), -1 for none,
     // and (when one is chosen) its nearest root with t >= t_min = 1.
     int Trace(int x, int y, ExactRoot* nearest = nullptr) const;
+
+    // Sphere i's root (beta + side sqrt(disc)) / a on the ray of canvas pixel (x, y).
+    ExactRoot RootOf(int x, int y, int i, int side) const;
 
     // The same among the contenders' spheres only (in scene order), the others left out:
     // the later stages' choice, once the earlier ones proved the others cannot be chosen.

@@ -1,6 +1,8 @@
 #include "views.h"
 
 #include "canvas_to_viewport.h"
+#include "exact_depth.h"
+#include "exact_filter.h"
 #include "exact_rational.h"
 #include "exact_render.h"
 #include "intersect_ray_sphere.h"
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace cgfs {
@@ -169,16 +172,53 @@ void RenderFloatView(Quadratic quadratic, View view, const Scene& scene, Canvas&
 // E11 in rationals, for the ray D of one pixel: a t^2 - 2 beta t + c = 0 with
 // CO = -C, so beta = <C, D>; disc = beta^2 - a c has the sign of E13's.
 struct ExactQuadratic {
-    mpq_class a, beta, disc;
+    mpq_class a, beta, disc, Dx, Dy;
 };
 
+// Table 2-1's region of the smaller root t1 = (beta - sqrt(disc)) / a of a sphere with
+// disc >= 0, from the exact sign of c and the filter's signs: t1 < 0 when c < 0 or beta < 0,
+// t1 < 1 when beta - a < 0 or f(1) < 0 (docs/views.md, "regions"); empty when a sign it needs
+// is open.
+std::optional<Region> FilteredRegion(int c, const ExactFilter::Signs& f) {
+    if (c < 0)
+        return Region::behind;
+    if (f.beta == 0)
+        return std::nullopt;
+    if (f.beta < 0)
+        return Region::behind;
+    if (f.beta_minus_a < 0)
+        return Region::before_plane;
+    if (f.beta_minus_a == 0 || f.f1 == 0)
+        return std::nullopt;
+    return f.f1 < 0 ? Region::before_plane : Region::in_scene;
+}
+
+// `filtered`: the filter decides what it can, as RenderView does; otherwise every decision
+// is made in rationals.
 void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                     const RenderControl& control, const SceneDecimals* decimals) {
+                     const RenderControl& control, const SceneDecimals* decimals, bool filtered) {
     const ExactNumbers numbers = NumbersOf(scene, decimals);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     if (view == View::depth) {
         const ExactScene exact(numbers, Cw, Ch);
+        // The filter's sphere and the long double root where they are certain; rationals
+        // for the rest.
+        const ExactFilter filter(scene, numbers, Cw, Ch);
+        const ExactDepth depth(numbers, Cw, Ch);
+        filtered = filtered && filter.Applies() && depth.Applies();
         PaintDepth(scene, canvas, stats, control, [&](int x, int y) {
+            if (filtered) {
+                int side = 0;
+                const int sphere = filter.Trace(x, y, &side);
+                if (sphere == -1)
+                    return std::numeric_limits<double>::infinity();
+                if (sphere >= 0) {
+                    if (const std::optional<double> t = depth.Depth(x, y, sphere, side))
+                        return *t;
+                    // The root is known, only not its rounding.
+                    return static_cast<double>(RoundToLongDouble(exact.RootOf(x, y, sphere, side)));
+                }
+            }
             ExactRoot root;
             if (exact.Trace(x, y, &root) < 0)
                 return std::numeric_limits<double>::infinity();
@@ -203,25 +243,47 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
     for (const auto& [cx, cy, cz, r] : numbers.spheres)
         spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r});
     const mpq_class Vw_over_Cw = numbers.Vw / Cw, Vh_over_Ch = numbers.Vh / Ch, d(numbers.d);
-    ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
-        const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
-        const mpq_class a = Dx * Dx + Dy * Dy + d * d;
+    // The filter's signs where they are certain (docs/views.md, "discriminant" and
+    // "regions"); rationals for the rest.
+    const ExactFilter filter(scene, numbers, Cw, Ch);
+    filtered = filtered && filter.Applies();
+    std::vector<std::vector<ExactFilter::Signs>> signs(
+        static_cast<std::size_t>(std::max(1, control.threads)));
+    ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
+        std::vector<ExactFilter::Signs>& certain = signs[static_cast<std::size_t>(w)];
+        if (filtered)
+            filter.SignsOf(x, y, certain);
+        // The pixel's exact ray, made at the first sign the filter leaves open.
+        std::optional<ExactQuadratic> ray;
+        const auto exact = [&](const ExactSphere& s) -> const ExactQuadratic& {
+            if (!ray) {
+                const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
+                ray = ExactQuadratic{Dx * Dx + Dy * Dy + d * d, 0, 0, Dx, Dy};
+            }
+            ray->beta = s.cx * ray->Dx + s.cy * ray->Dy + s.cz * d;
+            ray->disc = ray->beta * ray->beta - ray->a * s.c;
+            return *ray;
+        };
         int meets = 0;
         bool tangent = false;
         Region smallest = Region::none;
-        for (const ExactSphere& s : spheres) {
-            const mpq_class beta = s.cx * Dx + s.cy * Dy + s.cz * d;
-            const mpq_class disc = beta * beta - a * s.c;
-            const int sign = sgn(disc);
+        for (std::size_t i = 0; i < spheres.size(); ++i) {
+            const ExactSphere& s = spheres[i];
+            const ExactFilter::Signs* f = filtered ? &certain[i] : nullptr;
+            const int sign = f != nullptr && f->disc != 0 ? f->disc : sgn(exact(s).disc);
             meets += sign > 0;
             tangent = tangent || sign == 0;
             if (sign < 0 || view != View::regions)
                 continue;
-            // The smaller root (beta - sqrt(disc)) / a against 0 and 1, a > 0.
-            const Region region = SignPlusSqrt(beta, -1, disc) < 0       ? Region::behind
-                                  : SignPlusSqrt(beta - a, -1, disc) < 0 ? Region::before_plane
-                                                                         : Region::in_scene;
-            smallest = smallest == Region::none ? region : std::min(smallest, region);
+            std::optional<Region> region =
+                f != nullptr ? FilteredRegion(sgn(s.c), *f) : std::nullopt;
+            if (!region) {
+                const ExactQuadratic& q = exact(s);
+                region = SignPlusSqrt(q.beta, -1, q.disc) < 0         ? Region::behind
+                         : SignPlusSqrt(q.beta - q.a, -1, q.disc) < 0 ? Region::before_plane
+                                                                      : Region::in_scene;
+            }
+            smallest = smallest == Region::none ? *region : std::min(smallest, *region);
         }
         canvas.PutPixel(x, y,
                         view == View::discriminant ? MeetsColor(meets, tangent)
@@ -256,6 +318,11 @@ std::string Format(const char* format, double v) {
 }
 
 } // namespace
+
+void RenderExactViewUnfiltered(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
+                               const SceneDecimals* decimals) {
+    RenderExactView(view, scene, canvas, stats, {}, decimals, false);
+}
 
 std::string Name(View view) {
     switch (view) {
@@ -328,7 +395,7 @@ void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& c
     case Precision::long_double:
         return RenderFloatView<long double>(variant.quadratic, view, scene, canvas, stats, control);
     case Precision::exact:
-        return RenderExactView(view, scene, canvas, stats, control, decimals);
+        return RenderExactView(view, scene, canvas, stats, control, decimals, true);
     }
 }
 

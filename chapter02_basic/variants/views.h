@@ -55,6 +55,11 @@ void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& c
                 ViewStats* stats = nullptr, const RenderControl& control = {},
                 const SceneDecimals* decimals = nullptr);
 
+// The exact variant's discriminant, depth and regions views with every decision made in GMP
+// rationals, no filter (for the cross-check): RenderView's pixels and stats.
+void RenderExactViewUnfiltered(View view, const Scene& scene, Canvas& canvas,
+                               ViewStats* stats = nullptr, const SceneDecimals* decimals = nullptr);
+
 // One line that says what the colors mean, for the window's strip.
 std::string Legend(View view, const ViewStats& stats);
 

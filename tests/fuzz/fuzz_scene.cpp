@@ -2,7 +2,8 @@
 // renders at 8 x 8 in every variant and every view, the exact image's filter and
 // GMP included, even where CheckRange would refuse it (out of range must still
 // not crash), and the probe prints two of its pixels in every variant. The fast
-// exact image must equal the reference one, at 8 x 8 and at 13 x 9.
+// exact image must equal the reference one, at 8 x 8 and at 13 x 9, and the exact
+// views theirs made in rationals alone, at 7 x 5.
 
 #include "program/scene_file.h"
 #include "variants/exact_render.h"
@@ -26,15 +27,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     const cgfs::SceneDecimals decimals = cgfs::DecimalsOf(places); // exact: the file as written
+    bool exact = true;
     for (auto [Cw, Ch] : {std::pair{8, 8}, std::pair{13, 9}}) {
         cgfs::Canvas reference(Cw, Ch), fast(Cw, Ch);
         try {
             cgfs::RenderExact(scene, reference, nullptr, {}, &decimals);
         } catch (const std::invalid_argument&) {
-            break; // a scene the exact image refuses (NaN, d <= 0): RenderView covers it below
+            exact = false; // a scene the exact image refuses (NaN, d <= 0): RenderView covers it
+            break;
         }
         cgfs::RenderExactFast(scene, fast, nullptr, {}, &decimals);
         if (cgfs::DifferingPixels(reference, fast) != 0)
+            __builtin_trap();
+    }
+    // The exact views, filtered, must equal their rationals' own.
+    for (cgfs::View view : {cgfs::View::discriminant, cgfs::View::regions, cgfs::View::depth}) {
+        if (!exact)
+            break;
+        cgfs::Canvas filtered(7, 5), rational(7, 5);
+        cgfs::ViewStats f, r;
+        cgfs::RenderView(view, {cgfs::Precision::exact, cgfs::Quadratic::book}, scene, filtered, &f,
+                         {}, &decimals);
+        cgfs::RenderExactViewUnfiltered(view, scene, rational, &r, &decimals);
+        if (cgfs::DifferingPixels(filtered, rational) != 0 || f.t_near != r.t_near ||
+            f.t_far != r.t_far)
             __builtin_trap();
     }
     cgfs::Canvas canvas(8, 8);

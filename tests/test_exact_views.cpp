@@ -1,0 +1,116 @@
+// The exact variant's discriminant, regions and depth views, whose filter decides what it can
+// in floating point, against the same views with every decision made in rationals
+// (docs/views.md): the same pixels and the same t_near and t_far on every scene.
+
+#include "variants/views.h"
+
+#include "written_scene.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace cgfs;
+
+namespace {
+
+const Variant kExact{Precision::exact, Quadratic::book};
+const View kViews[] = {View::discriminant, View::regions, View::depth};
+
+// The view as RenderView paints it on `threads`, checked against the rationals' view.
+Canvas Checked(View view, const Written& s, int Cw, int Ch, int threads = 1) {
+    CAPTURE(Name(view));
+    CAPTURE(Cw);
+    CAPTURE(Ch);
+    Canvas fast(Cw, Ch), reference(Cw, Ch);
+    ViewStats fast_stats, reference_stats;
+    RenderView(view, kExact, s.scene, fast, &fast_stats, RenderControl{threads, nullptr, nullptr},
+               &s.decimals);
+    RenderExactViewUnfiltered(view, s.scene, reference, &reference_stats, &s.decimals);
+    CHECK(DifferingPixels(fast, reference) == 0);
+    CHECK(fast_stats.t_near == reference_stats.t_near);
+    CHECK(fast_stats.t_far == reference_stats.t_far);
+    return fast;
+}
+
+} // namespace
+
+TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene") {
+    const std::vector<std::filesystem::path> files = ShippedScenes();
+    REQUIRE(files.size() == 17);
+    for (const auto& file : files) {
+        CAPTURE(file.filename().string());
+        const Written s = Loaded(file);
+        for (View view : kViews)
+            for (auto [Cw, Ch] : {std::pair{1, 1}, {9, 7}, {48, 36}})
+                Checked(view, s, Cw, Ch);
+    }
+}
+
+TEST_CASE("exact views: the rationals' pixels on the adversarial scenes, 2 threads") {
+    for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/scenes")) {
+        CAPTURE(file.filename().string());
+        const Written s = Loaded(file);
+        for (View view : kViews)
+            Checked(view, s, 3, 2, 2);
+    }
+}
+
+TEST_CASE("exact views: the signs the filter cannot call, settled in rationals") {
+    SUBCASE("tangent rays: disc = 0 exactly") {
+        // x = 3/4 z touches the sphere of center (0, 0, 4), radius 2.4: pixel (3, 0) of 8 x 8.
+        const Written s =
+            Parsed("viewport_size = 2 x 2\nprojection_plane_d = 1\n"
+                   "sphere { center = (0, 0, 4) radius = 2.4 color = (255, 0, 0) }\n");
+        const Canvas c = Checked(View::discriminant, s, 8, 8);
+        CHECK(c.At(ScreenX(8, 3), ScreenY(8, 0)) == view_colors::kTangent);
+        CHECK(c.At(ScreenX(8, 2), ScreenY(8, 0)) == view_colors::kMeets[1]);
+        Checked(View::regions, s, 8, 8);
+        Checked(View::depth, s, 8, 8);
+    }
+    SUBCASE("the camera on a sphere, beta = 0: a double root at t = 0") {
+        // Center (1, 0, 0), radius 1: c = 0, and the rays of column x = 0 have beta = 0.
+        const Written s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                                 "sphere { center = (1, 0, 0) radius = 1 color = (255, 0, 0) }\n");
+        const Canvas c = Checked(View::regions, s, 9, 9);
+        // Roots 0 and 2 beta / a: the smaller is 2 beta / a < 0 left of x = 0, 0 from there on.
+        CHECK(c.At(ScreenX(9, -2), ScreenY(9, 0)) == view_colors::kBehind);
+        CHECK(c.At(ScreenX(9, 0), ScreenY(9, 0)) == view_colors::kBeforePlane);
+        CHECK(c.At(ScreenX(9, 2), ScreenY(9, 0)) == view_colors::kBeforePlane);
+        Checked(View::discriminant, s, 9, 9);
+        Checked(View::depth, s, 9, 9);
+    }
+    SUBCASE("the smaller root at exactly t = 1: f(1) = 0") {
+        // Center (0, 0, 3), radius 2: the middle ray (0, 0, 1) enters at t = 1, leaves at 5.
+        const Written s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                                 "sphere { center = (0, 0, 3) radius = 2 color = (255, 0, 0) }\n");
+        const Canvas c = Checked(View::regions, s, 9, 9);
+        CHECK(c.At(ScreenX(9, 0), ScreenY(9, 0)) == view_colors::kInScene);
+        ViewStats stats;
+        Canvas depth(9, 9);
+        RenderView(View::depth, kExact, s.scene, depth, &stats, {}, &s.decimals);
+        CHECK(stats.t_near == 1.0);
+        Checked(View::depth, s, 9, 9);
+    }
+    SUBCASE("the camera on a sphere, a root at t = 1 beyond the one at t = 0") {
+        const Written s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"
+                                 "sphere { center = (-1.08, 0, -0.45) radius = 1.17 "
+                                 "color = (255, 0, 0) }\n");
+        const Canvas c = Checked(View::regions, s, 2, 2);
+        CHECK(c.At(ScreenX(2, -1), ScreenY(2, 0)) == view_colors::kBeforePlane);
+        Checked(View::regions, s, 31, 17);
+        Checked(View::depth, s, 31, 17);
+    }
+    SUBCASE("the camera inside spheres, and spheres behind it") {
+        const Written s =
+            Parsed("viewport_size = 2 x 2\nprojection_plane_d = 1\n"
+                   "sphere { center = (0.3, -0.2, 0.5) radius = 4 color = (1, 1, 1) }\n"
+                   "sphere { center = (0.5, 0.5, 2) radius = 0.5 color = (2, 2, 2) }\n"
+                   "sphere { center = (0, 0, -5) radius = 1 color = (3, 3, 3) }\n");
+        for (View view : kViews)
+            Checked(view, s, 21, 15, 3);
+    }
+}
