@@ -10,6 +10,7 @@
 #include "variants/exact_lanes.h"
 #include "variants/exact_render.h"
 #include "variants/variant.h"
+#include "variants/views.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -315,11 +316,15 @@ struct Results {
     int ladder_size = 600, spheres_ladder_size = 600, claim_size_spheres = 100;
     std::vector<ImageClaim> claims;
     // Two threads against one, in-process at threads_size^2 on Figure 2-10.
-    int threads_size = 2400;
+    int threads_size = 2400, threads_reps = 0, threads_exact_reps = 0;
     double book_1 = 0, book_2 = 0, exact_1 = 0, exact_2 = 0;
     // Every extreme scene at extreme_size^2, one thread: book, exact.
     int extreme_size = 600;
     std::vector<std::tuple<std::string, double, double>> extremes;
+    // The discriminant, regions and depth views of Figure 2-10 at views_size^2, one thread:
+    // view, double/book, exact.
+    int views_size = 600;
+    std::vector<std::tuple<std::string, double, double>> views;
     // Whole -o runs of the 2,000-sphere scene.
     int whole_size = 600;
     double whole_book_1 = 0, whole_book_2 = 0, whole_exact_1 = 0, whole_exact_2 = 0;
@@ -363,10 +368,11 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
     const Written figure = Loaded(root / "chapter02_basic/scenes/figure_2_10.scene");
     const Written spheres = Loaded(root / "bench/scenes/random_2000.scene");
     r.machine = ThisMachine();
+    r.threads_reps = 2 * reps + 1, r.threads_exact_reps = 8 * reps + 1;
     r.lanes = LaneWidth();
     if (quick)
         r.ladder_size = r.spheres_ladder_size = r.claim_size_spheres = r.threads_size =
-            r.extreme_size = r.whole_size = r.spheres_size = 48;
+            r.extreme_size = r.whole_size = r.spheres_size = r.views_size = 48;
     double done = 0;
     const auto step = [&](double share) {
         done += share;
@@ -382,11 +388,12 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
     {
         Canvas a(r.threads_size, r.threads_size), b(r.threads_size, r.threads_size);
         Canvas c(r.threads_size, r.threads_size), d(r.threads_size, r.threads_size);
-        const std::vector<double> ms =
-            Medians({Renders(kBook, figure, a, 1), Renders(kBook, figure, b, 2),
-                     RendersFast(figure, c, 1), RendersFast(figure, d, 2)},
-                    reps);
-        r.book_1 = ms[0], r.book_2 = ms[1], r.exact_1 = ms[2], r.exact_2 = ms[3];
+        // Each pair taking turns; the exact frames are short, so more of them.
+        const std::vector<double> book =
+            Medians({Renders(kBook, figure, a, 1), Renders(kBook, figure, b, 2)}, r.threads_reps);
+        const std::vector<double> exact =
+            Medians({RendersFast(figure, c, 1), RendersFast(figure, d, 2)}, r.threads_exact_reps);
+        r.book_1 = book[0], r.book_2 = book[1], r.exact_1 = exact[0], r.exact_2 = exact[1];
     }
     step(0.05);
 
@@ -401,6 +408,19 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         const std::vector<double> ms =
             Medians({Renders(kBook, s, a, 1), RendersFast(s, b, 1)}, reps);
         r.extremes.emplace_back(s.name, ms[0], ms[1]);
+    }
+    step(0.05);
+
+    for (View view : {View::discriminant, View::regions, View::depth}) {
+        Canvas a(r.views_size, r.views_size), b(r.views_size, r.views_size);
+        const auto paints = [&, view](const Variant& variant, Canvas& canvas) {
+            return [&, view] {
+                RenderView(view, variant, figure.scene, canvas, nullptr, {}, &figure.decimals);
+            };
+        };
+        const std::vector<double> ms = Medians(
+            {paints(kBook, a), paints(Variant{Precision::exact, Quadratic::book}, b)}, reps);
+        r.views.emplace_back(Name(view), ms[0], ms[1]);
     }
     step(0.05);
 
@@ -636,7 +656,9 @@ std::string Markdown(const Results& r, const Options& options) {
        << r.whole_size << "x" << r.whole_size
        << " --precision P --threads N`), parsing, rendering, writing and syncing the file. "
           "Exact on two threads takes "
-       << Ms(r.whole_exact_2) << " ms there.\n\n";
+       << Ms(r.whole_exact_2) << " ms there. The two-thread rows at " << r.threads_size
+       << " are medians of " << r.threads_reps << " runs (double/book) and " << r.threads_exact_reps
+       << " runs (exact, whose frames are short), each pair taking turns.\n\n";
 
     md << "## Exact against double/book\n\n"
        << "One thread each, in-process. At " << r.threads_size << " x " << r.threads_size
@@ -651,6 +673,18 @@ std::string Markdown(const Results& r, const Options& options) {
         faster += exact < book;
     }
     md << "\nExact is faster on " << faster << " of " << r.extremes.size() << ".\n\n";
+
+    md << "## The exact views\n\n"
+       << "The views of [views.md](views.md) on Figure 2-10 at " << r.views_size << " x "
+       << r.views_size
+       << ", one thread, in-process. Exact lets the image's filter decide the signs and "
+          "encloses depth's root in long double, GMP for the rest (views.md, \"Under "
+          "`--precision exact`, fast\").\n\n"
+       << "| view | double/book ms | exact ms | exact / double/book |\n|---|---:|---:|---:|\n";
+    for (const auto& [name, book, exact] : r.views)
+        md << "| " << name << " | " << Ms(book) << " | " << Ms(exact) << " | "
+           << Ratio(exact / book) << " |\n";
+    md << "\n";
 
     md << "## Cost as the work grows\n\n"
        << "One thread. \"exact, no footprints\" is the fast exact image with every tile testing "

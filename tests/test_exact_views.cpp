@@ -50,12 +50,12 @@ TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene
     }
 }
 
-TEST_CASE("exact views: the rationals' pixels on the adversarial scenes, 2 threads") {
+TEST_CASE("exact views: the rationals' pixels on the adversarial scenes") {
     for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/scenes")) {
         CAPTURE(file.filename().string());
         const Written s = Loaded(file);
         for (View view : kViews)
-            Checked(view, s, 3, 2, 2);
+            Checked(view, s, 2, 2); // up to 10,000 spheres, each in rationals for the check
     }
 }
 

@@ -145,7 +145,7 @@ thread_local bool in_pool_work = false;
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task) {
     const int first = 0, end = count;
-    if ((control.threads <= 1 && !control.progress) || in_pool_work) {
+    if (((control.threads <= 1 || count <= 1) && !control.progress) || in_pool_work) {
         for (int i = first; i < end; ++i) {
             if (control.cancel != nullptr && control.cancel->load())
                 throw RenderCancelled();

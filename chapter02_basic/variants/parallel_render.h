@@ -15,9 +15,9 @@ namespace cgfs {
 
 // Calls task(worker, i) once for every i in [0, count) on control.threads workers (worker is
 // 0..threads-1), each taking the indices of its own contiguous share in order and then helping
-// the others from the far end of theirs; on this thread alone when there is one
-// and no progress to report. Reports progress and honors cancel between tasks. An exception
-// in a worker, or a thread that cannot start (as std::bad_alloc), is rethrown here.
+// the others from the far end of theirs; on this thread alone, as worker 0, when there is one
+// thread or one index, and no progress to report. Reports progress and honors cancel between tasks.
+// An exception in a worker, or a thread that cannot start (as std::bad_alloc), is rethrown here.
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task);
 
