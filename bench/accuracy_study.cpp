@@ -186,7 +186,7 @@ const Variant kExact{Precision::exact, Quadratic::book};
 struct SceneResult {
     StudyScene scene;
     std::vector<Measurement> measurements; // in AllVariants() order
-    ExactStats exact_stats;
+    ExactStats exact_stats, fast_stats;    // RenderExact's, and RenderExactFast's for one image
     // The exact images: of the scene as written, of its doubles, of those rounded to float.
     std::optional<Canvas> exact, exact_of_doubles, exact_of_floats;
     // The exact image of the numbers the variant computes with.
@@ -233,6 +233,10 @@ void RenderExactImages(SceneResult& result) {
     const StudyScene& study = result.scene;
     result.exact.emplace(study.size, study.size);
     RenderExact(study.scene, *result.exact, &result.exact_stats, {}, study.Written());
+    Canvas fast(study.size, study.size);
+    RenderExactFast(study.scene, fast, &result.fast_stats, {}, study.Written());
+    if (DifferingPixels(fast, *result.exact) != 0)
+        throw std::logic_error(study.name + ": the fast exact image is not the exact image");
     result.exact_of_doubles.emplace(study.size, study.size);
     RenderExact(study.scene, *result.exact_of_doubles);
     if (!CheckRange({Precision::float_, Quadratic::book}, study.scene)) {
@@ -243,7 +247,7 @@ void RenderExactImages(SceneResult& result) {
 
 SceneResult Measure(const StudyScene& study, int reps, int threads, ProgressLine& progress,
                     double done, double share) {
-    SceneResult result{study, {}, {}, {}, {}, {}};
+    SceneResult result{study, {}, {}, {}, {}, {}, {}};
     for (const Variant& variant : AllVariants())
         result.measurements.push_back(
             {variant, CheckRange(variant, study.scene), 0, 0, 0, 0, 0, {}, {}});
@@ -847,6 +851,18 @@ void ExactStages(std::ostream& md, const std::vector<SceneResult>& results) {
         md << "| " << r.scene.name << " | " << s.pixels << " | " << s.by_filter << " | "
            << s.by_sifting << " | " << s.by_double_double << " | " << s.pixels_settled_exactly
            << " | " << Format(decided == 100 ? "%.0f%%" : "%.3f%%", decided) << " |\n";
+    }
+    md << "\nThe same images as `--precision exact` renders them (`RenderExactFast`, "
+          "[docs/fast_exact.md](fast_exact.md)): the tiles no sphere's footprint meets are "
+          "background with no ray, the filter runs on eight pixels at once over the tile's "
+          "candidates, and what it leaves goes through the same stages.\n\n"
+          "| scene | pixels | background, no ray | filter | sphere by sphere | double-double | GMP "
+          "|\n|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const SceneResult& r : results) {
+        const ExactStats& s = r.fast_stats;
+        md << "| " << r.scene.name << " | " << s.pixels << " | " << s.by_footprint << " | "
+           << s.by_filter << " | " << s.by_sifting << " | " << s.by_double_double << " | "
+           << s.pixels_settled_exactly << " |\n";
     }
 }
 
