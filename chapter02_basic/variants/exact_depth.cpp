@@ -48,7 +48,7 @@ ExactDepth::ExactDepth(const ExactNumbers& numbers, int Cw, int Ch)
     }
 }
 
-std::optional<double> ExactDepth::Depth(int x, int y, int sphere, int side) const {
+std::optional<DepthInterval> ExactDepth::Depth(int x, int y, int sphere, int side) const {
     // E1..E3 in long double: D_x, D_y of depth 3, a of depth 9.
     Ray ray;
     ray.Dx = x * Vw_ / Cw_, ray.Dy = y * Vh_ / Ch_, ray.Dz = d_;
@@ -65,9 +65,7 @@ std::optional<double> ExactDepth::Depth(int x, int y, int sphere, int side) cons
     const long double low = N_low / (ray.a * (1 + e)) * (1 - 4 * u);
     const long double high = N_high / (ray.a * (1 - e)) * (1 + 4 * u);
     // low <= t <= high, so t's long double lies between them, and so does its double.
-    if (static_cast<double>(low) != static_cast<double>(high))
-        return std::nullopt;
-    return static_cast<double>(low);
+    return DepthInterval{static_cast<double>(low), static_cast<double>(high)};
 }
 
 } // namespace cgfs

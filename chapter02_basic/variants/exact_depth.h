@@ -1,7 +1,7 @@
 #pragma once
 // The depth view's t under --precision exact (docs/views.md, "depth"): the root TraceRay
-// keeps, rounded to a long double and then to a double, found in long double arithmetic with
-// the filter's bounds whenever they pin it.
+// keeps, rounded to a long double and then to a double, placed between two doubles (most
+// often one) by long double arithmetic with the filter's bounds.
 
 #include "exact_rational.h"
 
@@ -9,6 +9,10 @@
 #include <vector>
 
 namespace cgfs {
+
+struct DepthInterval {
+    double low, high;
+};
 
 class ExactDepth {
   public:
@@ -18,9 +22,10 @@ class ExactDepth {
     // nearest, and the filter's magnitudes (ExactFilter::Applies).
     bool Applies() const { return applies_; }
 
-    // t for canvas pixel (x, y) and sphere i's root (beta + side sqrt(disc)) / a, when its
-    // enclosure rounds to one double; empty otherwise.
-    std::optional<double> Depth(int x, int y, int sphere, int side) const;
+    // Doubles low <= t <= high for canvas pixel (x, y) and sphere i's root
+    // (beta + side sqrt(disc)) / a: t itself when they are equal; empty when the bounds
+    // cannot place it.
+    std::optional<DepthInterval> Depth(int x, int y, int sphere, int side) const;
 
   private:
     struct Sphere {

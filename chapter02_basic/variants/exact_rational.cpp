@@ -318,17 +318,6 @@ ExactScene::Pixel ExactScene::PixelOf(int x, int y) const {
     return p;
 }
 
-ExactRoot ExactScene::RootOf(int x, int y, int i, int side) const {
-    const Pixel p = PixelOf(x, y);
-    const ExactSphere& sphere = spheres_[static_cast<std::size_t>(i)];
-    ExactRoot root;
-    root.a = p.a;
-    root.beta = sphere.cx * p.Dx + sphere.cy * p.Dy + sphere.cz * d_;
-    root.disc = root.beta * root.beta - p.a * sphere.c;
-    root.s = side;
-    return root;
-}
-
 // Listing 2-4's loop body for one sphere: it replaces *chosen when strictly nearer.
 void ExactScene::Consider(std::size_t i, const Pixel& p, int* chosen, ExactRoot* best) const {
     const ExactSphere& sphere = spheres_[i];

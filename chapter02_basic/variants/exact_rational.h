@@ -64,9 +64,6 @@ class ExactScene {
     // and (when one is chosen) its nearest root with t >= t_min = 1.
     int Trace(int x, int y, ExactRoot* nearest = nullptr) const;
 
-    // Sphere i's root (beta + side sqrt(disc)) / a on the ray of canvas pixel (x, y).
-    ExactRoot RootOf(int x, int y, int i, int side) const;
-
     // The same among the contenders' spheres only (in scene order), the others left out:
     // the later stages' choice, once the earlier ones proved the others cannot be chosen.
     int Trace(int x, int y, const std::vector<Contender>& among) const;

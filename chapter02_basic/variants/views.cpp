@@ -81,26 +81,65 @@ template <typename F> void ForEachPixel(int Cw, int Ch, const RenderControl& con
     });
 }
 
-// The depth view's two passes: the range of closest_t, then the grey of each pixel.
-template <typename ClosestT>
+// Where a pixel's closest_t lies: low == high when it is known (both inf: nothing is hit).
+struct DepthBounds {
+    double low, high;
+};
+
+// The depth view's two passes: the range of closest_t, then the grey of each pixel. bounds(x, y)
+// places each pixel's t; t(x, y) gives it, for the few pixels whose bounds do not settle the
+// range or the grey (docs/views.md, "Under --precision exact, fast").
+template <typename Bounds, typename T>
 void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const RenderControl& control,
-                ClosestT closest_t) {
+                Bounds bounds, T t) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const double inf = std::numeric_limits<double>::infinity();
-    // Each worker's own range, merged after.
+    // Each worker's own range, merged after: t_near lies in [near.low, near.high], t_far in
+    // [far.low, far.high].
     const std::size_t workers = static_cast<std::size_t>(std::max(1, control.threads));
-    std::vector<double> nears(workers, inf), fars(workers, -inf);
+    std::vector<DepthBounds> nears(workers, {inf, inf}), fars(workers, {-inf, -inf});
+    const auto merged = [](const std::vector<DepthBounds>& v, auto pick) {
+        DepthBounds m = v.front();
+        for (const DepthBounds& b : v)
+            m = {pick(m.low, b.low), pick(m.high, b.high)};
+        return m;
+    };
+    const auto min = [](double a, double b) { return std::min(a, b); };
+    const auto max = [](double a, double b) { return std::max(a, b); };
     ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
-        if (const double t = closest_t(x, y); t < inf) {
-            nears[static_cast<std::size_t>(w)] = std::min(nears[static_cast<std::size_t>(w)], t);
-            fars[static_cast<std::size_t>(w)] = std::max(fars[static_cast<std::size_t>(w)], t);
+        if (const DepthBounds b = bounds(x, y); b.low < inf) {
+            DepthBounds &near = nears[static_cast<std::size_t>(w)],
+                        &far = fars[static_cast<std::size_t>(w)];
+            near = {std::min(near.low, b.low), std::min(near.high, b.high)};
+            far = {std::max(far.low, b.low), std::max(far.high, b.high)};
         }
     });
-    const double t_near = *std::min_element(nears.begin(), nears.end());
-    const double t_far = *std::max_element(fars.begin(), fars.end());
+    const DepthBounds near = merged(nears, min), far = merged(fars, max);
+    double t_near = near.high, t_far = far.low;
+    // Only a pixel whose bounds reach past the other end's can hold t_near (or t_far).
+    if (near.low < near.high || far.low < far.high) {
+        std::vector<DepthBounds> ends(workers, {inf, -inf}); // (smallest t, largest t)
+        ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
+            const DepthBounds b = bounds(x, y);
+            if (!(b.low < inf) || (b.low > near.high && b.high < far.low))
+                return;
+            const double v = b.low == b.high ? b.low : t(x, y);
+            DepthBounds& e = ends[static_cast<std::size_t>(w)];
+            e = {std::min(e.low, v), std::max(e.high, v)};
+        });
+        t_near = merged(ends, min).low, t_far = merged(ends, max).high;
+    }
     ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
-        const double t = closest_t(x, y);
-        canvas.PutPixel(x, y, t < inf ? DepthColor(t, t_near, t_far) : scene.background_color);
+        const DepthBounds b = bounds(x, y);
+        Color grey = scene.background_color;
+        if (b.low < inf) {
+            // Two neighbouring doubles that paint one grey paint t's, whichever it is.
+            const Color low = DepthColor(b.low, t_near, t_far);
+            const bool settled = b.low == b.high || (std::nextafter(b.low, inf) == b.high &&
+                                                     DepthColor(b.high, t_near, t_far) == low);
+            grey = settled ? low : DepthColor(t(x, y), t_near, t_far);
+        }
+        canvas.PutPixel(x, y, grey);
     });
     if (stats != nullptr) {
         stats->t_near = t_near < inf ? t_near : 0;
@@ -117,7 +156,7 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
     const Vec3<T> O(0, 0, 0);
     if (view == View::depth) {
         const Scene indexed = IndexedScene(scene);
-        PaintDepth(scene, canvas, stats, control, [&](int x, int y) {
+        const auto closest_t = [&](int x, int y) {
             const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
             const int chosen = IndexOf(TraceRay<T, Intersect>(O, D, T(1), inf, indexed));
             if (chosen < 0)
@@ -129,7 +168,14 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
                 if (T(1) <= t && t <= inf && t < kept)
                     kept = t;
             return static_cast<double>(kept);
-        });
+        };
+        PaintDepth(
+            scene, canvas, stats, control,
+            [&](int x, int y) {
+                const double t = closest_t(x, y);
+                return DepthBounds{t, t};
+            },
+            closest_t);
         return;
     }
     ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
@@ -206,24 +252,29 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         const ExactFilter filter(scene, numbers, Cw, Ch);
         const ExactDepth depth(numbers, Cw, Ch);
         filtered = filtered && filter.Applies() && depth.Applies();
-        PaintDepth(scene, canvas, stats, control, [&](int x, int y) {
-            if (filtered) {
-                int side = 0;
-                const int sphere = filter.Trace(x, y, &side);
-                if (sphere == -1)
-                    return std::numeric_limits<double>::infinity();
-                if (sphere >= 0) {
-                    if (const std::optional<double> t = depth.Depth(x, y, sphere, side))
-                        return *t;
-                    // The root is known, only not its rounding.
-                    return static_cast<double>(RoundToLongDouble(exact.RootOf(x, y, sphere, side)));
-                }
-            }
+        const auto rational = [&](int x, int y) {
             ExactRoot root;
             if (exact.Trace(x, y, &root) < 0)
                 return std::numeric_limits<double>::infinity();
             return static_cast<double>(RoundToLongDouble(root));
-        });
+        };
+        PaintDepth(
+            scene, canvas, stats, control,
+            [&](int x, int y) {
+                if (filtered) {
+                    int side = 0;
+                    const int sphere = filter.Trace(x, y, &side);
+                    if (sphere == -1)
+                        return DepthBounds{std::numeric_limits<double>::infinity(),
+                                           std::numeric_limits<double>::infinity()};
+                    if (sphere >= 0)
+                        if (const std::optional<DepthInterval> b = depth.Depth(x, y, sphere, side))
+                            return DepthBounds{b->low, b->high};
+                }
+                const double t = rational(x, y);
+                return DepthBounds{t, t};
+            },
+            rational);
         return;
     }
     if (view == View::viewport) {
