@@ -715,8 +715,9 @@ std::string Markdown(const Results& r, const Options& options) {
           "milliseconds, ran no faster on two threads than on one: timed inside the render, "
           "each thread was busy as long as one thread alone, for half the bands. Writing each "
           "band into a buffer of the thread's own instead of the canvas made it scale, and so "
-          "do contiguous shares: the time went to the canvas's memory near the bands' edges, "
-          "written by both cores.\n\n"
+          "do contiguous shares; bands dealt out in turn, the same ones to each thread every "
+          "frame, did not. Why the canvas costs this when neighbouring bands are on two cores "
+          "is not established.\n\n"
        << SeriesTable(
               r.by_threads, "threads", [](double x) { return Fixed(x, 0); }, "x");
 

@@ -2,6 +2,9 @@
 // in floating point, against the same views with every decision made in rationals
 // (docs/views.md): the same pixels and the same t_near and t_far on every scene.
 
+#include "variants/exact_depth.h"
+#include "variants/exact_filter.h"
+#include "variants/exact_rational.h"
 #include "variants/views.h"
 
 #include "written_scene.h"
@@ -10,6 +13,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,7 +41,74 @@ Canvas Checked(View view, const Written& s, int Cw, int Ch, int threads = 1) {
     return fast;
 }
 
+// A long double as a rational, exactly: its double and what is left (at most 11 bits).
+mpq_class Exactly(long double v) {
+    const double high = static_cast<double>(v);
+    return mpq_class(high) + mpq_class(static_cast<double>(v - high));
+}
+
+// How many of the pixels a sphere covers have a depth enclosure that misses the exact root,
+// or doubles that miss the view's t; every such pixel also checks the filter's sphere and side.
+long EnclosuresMissed(const Written& s, int Cw, int Ch, long* enclosed) {
+    const ExactNumbers numbers = NumbersOf(s.scene, &s.decimals);
+    const ExactFilter filter(s.scene, numbers, Cw, Ch);
+    const ExactDepth depth(numbers, Cw, Ch);
+    const ExactScene exact(numbers, Cw, Ch);
+    REQUIRE(filter.Applies());
+    REQUIRE(depth.Applies());
+    long missed = 0;
+    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        int side = 0;
+        const int sphere = filter.Trace(x, y, &side);
+        if (sphere < 0)
+            return;
+        ExactRoot root;
+        CHECK(exact.Trace(x, y, &root) == sphere);
+        CHECK(root.s == side);
+        const auto bounds = depth.Enclosure(x, y, sphere, side);
+        if (!bounds)
+            return;
+        ++*enclosed;
+        // low <= (beta + s sqrt(disc)) / a <= high, a > 0, decided exactly.
+        const bool holds =
+            SignPlusSqrt(root.beta - Exactly(bounds->low) * root.a, root.s, root.disc) >= 0 &&
+            SignPlusSqrt(root.beta - Exactly(bounds->high) * root.a, root.s, root.disc) <= 0;
+        const double t = static_cast<double>(RoundToLongDouble(root));
+        const auto doubles = depth.Depth(x, y, sphere, side);
+        missed += !holds || !(doubles->low <= t && t <= doubles->high);
+    });
+    return missed;
+}
+
+// n random spheres from a fixed seed, some around the camera, through a narrow viewport.
+std::string RandomScene(unsigned seed) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> xy(-3, 3), z(-2, 30), r(0.05, 3), view(0.01, 2);
+    std::ostringstream text;
+    text.precision(17);
+    const double v = view(random);
+    text << "viewport_size = " << v << " x " << v << "\nprojection_plane_d = 1\n";
+    for (int k = 0; k < 6; ++k)
+        text << "sphere { center = (" << xy(random) * v << ", " << xy(random) * v << ", "
+             << z(random) << ") radius = " << r(random) << " color = (" << k << ", 0, 0) }\n";
+    return text.str();
+}
+
 } // namespace
+
+TEST_CASE("exact views: depth's long double bounds hold every root the filter names") {
+    long enclosed = 0, missed = 0;
+    for (const auto& file : ShippedScenes()) {
+        CAPTURE(file.filename().string());
+        missed += EnclosuresMissed(Loaded(file), 48, 36, &enclosed);
+    }
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        CAPTURE(seed);
+        missed += EnclosuresMissed(Parsed(RandomScene(seed)), 24, 18, &enclosed);
+    }
+    CHECK(missed == 0);
+    CHECK(enclosed > 20000); // most covered pixels are enclosed
+}
 
 TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene") {
     const std::vector<std::filesystem::path> files = ShippedScenes();
@@ -94,6 +166,16 @@ TEST_CASE("exact views: the signs the filter cannot call, settled in rationals")
         RenderView(View::depth, kExact, s.scene, depth, &stats, {}, &s.decimals);
         CHECK(stats.t_near == 1.0);
         Checked(View::depth, s, 9, 9);
+    }
+    SUBCASE("the smaller root a hair below t = 1: f(1) < 0, too close for double") {
+        // The radius as written is 2 + 10^-19 (its double is 2): f(1) = 4 - r^2 < 0, so the
+        // middle ray enters just before the plane.
+        const Written s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                                 "sphere { center = (0, 0, 3) radius = 2.0000000000000000001 "
+                                 "color = (255, 0, 0) }\n");
+        const Canvas c = Checked(View::regions, s, 9, 9);
+        CHECK(c.At(ScreenX(9, 0), ScreenY(9, 0)) == view_colors::kBeforePlane);
+        CHECK(c.At(ScreenX(9, 1), ScreenY(9, 0)) == view_colors::kInScene);
     }
     SUBCASE("the camera on a sphere, a root at t = 1 beyond the one at t = 0") {
         const Written s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"

@@ -14,9 +14,11 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cfenv>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -118,6 +120,25 @@ TEST_CASE("parallel render: each worker keeps to its own run, then helps from th
     CHECK(few.Next(6) == 1);
     CHECK(few.Next(3) == -1);
     CHECK(Shares(0, 2).Next(1) == -1);
+    // On threads: every index exactly once, whatever the count and the workers.
+    std::mt19937 random(11);
+    for (int run = 0; run < 200; ++run) {
+        const int count = static_cast<int>(random() % 70),
+                  threads = 1 + static_cast<int>(random() % 6);
+        std::vector<std::atomic<int>> visits(static_cast<std::size_t>(count));
+        ForEachIndex(count, RenderControl{threads, nullptr, nullptr},
+                     [&](int, int i) { ++visits[static_cast<std::size_t>(i)]; });
+        CHECK(std::all_of(visits.begin(), visits.end(), [](const auto& v) { return v == 1; }));
+    }
+    // No index at all, or fewer than none: no task, and progress is done.
+    for (int count : {0, -3}) {
+        std::atomic<int> tasks{0};
+        double reported = -1;
+        ForEachIndex(count, RenderControl{2, [&](double f) { reported = f; }, nullptr},
+                     [&](int, int) { ++tasks; });
+        CHECK(tasks.load() == 0);
+        CHECK(reported == 1.0);
+    }
 }
 
 TEST_CASE("parallel render: the kept threads survive a throwing progress and two callers") {

@@ -8,6 +8,12 @@
 #include <cmath>
 #include <limits>
 
+// The bounds assume a binary type rounded to nearest, one rounding per operation.
+static_assert(std::numeric_limits<long double>::radix == 2);
+#if defined(__FAST_MATH__)
+#error "the exact depth view's bounds need IEEE arithmetic: build without -ffast-math"
+#endif
+
 namespace cgfs {
 
 using namespace filter_terms;
@@ -24,16 +30,23 @@ bool CInRange(long double c) {
     return c == 0 || std::fabs(c) >= 0x1p-304L;
 }
 
+// Whether long double arithmetic has the precision its type says: x87's precision control
+// can be set to fewer bits (and a valgrind run computes x87 in double).
+bool FullPrecision() {
+    volatile long double one = 1, least = std::numeric_limits<long double>::epsilon();
+    return one + least != one;
+}
+
 } // namespace
 
 ExactDepth::ExactDepth(const ExactNumbers& numbers, int Cw, int Ch)
     : Vw_(NearestLongDouble(numbers.Vw)), Vh_(NearestLongDouble(numbers.Vh)),
       d_(NearestLongDouble(numbers.d)), Cw_(Cw), Ch_(Ch) {
     applies_ = std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits &&
-               std::fegetround() == FE_TONEAREST && Cw <= (1 << 15) && Ch <= (1 << 15) &&
-               InRange(Vw_) && InRange(Vh_) && InRange(d_);
-    // Each number is a leaf of depth 1, its nearest long double; c and r^2 of depth 2, as in
-    // the filter (c here is within u of the exact c).
+               FullPrecision() && std::fegetround() == FE_TONEAREST && Cw <= (1 << 15) &&
+               Ch <= (1 << 15) && InRange(Vw_) && InRange(Vh_) && InRange(d_);
+    // Each number is a leaf of depth 1, its nearest long double; r^2 of depth 2 as in the
+    // filter, and c, the nearest long double of the exact c, within the filter's depth 2.
     for (const auto& [cx, cy, cz, r] : numbers.spheres) {
         Sphere s;
         s.cx = NearestLongDouble(cx), s.cy = NearestLongDouble(cy), s.cz = NearestLongDouble(cz);
@@ -48,7 +61,8 @@ ExactDepth::ExactDepth(const ExactNumbers& numbers, int Cw, int Ch)
     }
 }
 
-std::optional<DepthInterval> ExactDepth::Depth(int x, int y, int sphere, int side) const {
+std::optional<DepthInterval<long double>> ExactDepth::Enclosure(int x, int y, int sphere,
+                                                                int side) const {
     // E1..E3 in long double: D_x, D_y of depth 3, a of depth 9.
     Ray ray;
     ray.Dx = x * Vw_ / Cw_, ray.Dy = y * Vh_ / Ch_, ray.Dz = d_;
@@ -64,8 +78,16 @@ std::optional<DepthInterval> ExactDepth::Depth(int x, int y, int sphere, int sid
     constexpr long double u = Unit<long double>(), e = Eps<long double>(9);
     const long double low = N_low / (ray.a * (1 + e)) * (1 - 4 * u);
     const long double high = N_high / (ray.a * (1 - e)) * (1 + 4 * u);
-    // low <= t <= high, so t's long double lies between them, and so does its double.
-    return DepthInterval{static_cast<double>(low), static_cast<double>(high)};
+    return DepthInterval<long double>{low, high};
+}
+
+std::optional<DepthInterval<double>> ExactDepth::Depth(int x, int y, int sphere, int side) const {
+    const std::optional<DepthInterval<long double>> root = Enclosure(x, y, sphere, side);
+    if (!root)
+        return std::nullopt;
+    // Rounding is monotone: the root's long double lies between low and high, and its double
+    // between theirs.
+    return DepthInterval<double>{static_cast<double>(root->low), static_cast<double>(root->high)};
 }
 
 } // namespace cgfs

@@ -10,9 +10,7 @@
 
 namespace cgfs {
 
-struct DepthInterval {
-    double low, high;
-};
+template <typename T> struct DepthInterval { T low, high; };
 
 class ExactDepth {
   public:
@@ -25,7 +23,10 @@ class ExactDepth {
     // Doubles low <= t <= high for canvas pixel (x, y) and sphere i's root
     // (beta + side sqrt(disc)) / a: t itself when they are equal; empty when the bounds
     // cannot place it.
-    std::optional<DepthInterval> Depth(int x, int y, int sphere, int side) const;
+    std::optional<DepthInterval<double>> Depth(int x, int y, int sphere, int side) const;
+
+    // The root itself between two long doubles, low <= root <= high, from which Depth's come.
+    std::optional<DepthInterval<long double>> Enclosure(int x, int y, int sphere, int side) const;
 
   private:
     struct Sphere {

@@ -144,8 +144,8 @@ thread_local bool in_pool_work = false;
 
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task) {
-    const int first = 0, end = count;
-    if (((control.threads <= 1 || count <= 1) && !control.progress) || in_pool_work) {
+    const int first = 0, end = std::max(0, count);
+    if (((control.threads <= 1 || end <= 1) && !control.progress) || in_pool_work || end == 0) {
         for (int i = first; i < end; ++i) {
             if (control.cancel != nullptr && control.cancel->load())
                 throw RenderCancelled();

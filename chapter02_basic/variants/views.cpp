@@ -268,7 +268,8 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
                         return DepthBounds{std::numeric_limits<double>::infinity(),
                                            std::numeric_limits<double>::infinity()};
                     if (sphere >= 0)
-                        if (const std::optional<DepthInterval> b = depth.Depth(x, y, sphere, side))
+                        if (const std::optional<DepthInterval<double>> b =
+                                depth.Depth(x, y, sphere, side))
                             return DepthBounds{b->low, b->high};
                 }
                 const double t = rational(x, y);
