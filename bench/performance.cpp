@@ -573,8 +573,8 @@ void ThreadsNote(std::ostream& md, const std::vector<LadderRow>& rows) {
            << " ms on one: see \"Speedup against threads\" below.\n";
 }
 
-std::string Met(bool met) {
-    return met ? "met" : "**not met**";
+std::string Holds(bool holds) {
+    return holds ? "holds" : "**falls short**";
 }
 
 std::string SeriesTable(const std::vector<Series>& series, const std::string& x_name,
@@ -634,23 +634,26 @@ std::string Markdown(const Results& r, const Options& options) {
     const double whole_ratio = r.whole_exact_1 / r.whole_book_1;
     const double whole_threads = r.whole_book_1 / r.whole_book_2;
     const double book_threads = r.book_1 / r.book_2, exact_threads = r.exact_1 / r.exact_2;
-    md << "\n## Against the thresholds\n\n"
-       << "| measured | value | threshold | |\n|---|---:|---:|---|\n"
+    md << "\n## What the fast paths are built to give, measured\n\n"
+       << "The exact image in at most a tenth of double/book's time on one thread, and two "
+          "threads at least 1.8x as fast as one (1.55x for whole runs, which also parse and "
+          "write). This run:\n\n"
+       << "| measured | value | built to give | |\n|---|---:|---:|---|\n"
        << "| exact / double/book, one thread each, Figure 2-10 at " << r.ladder_size
        << ", in-process | " << Ratio(fig_exact / fig_book) << " | 0.1x | "
-       << Met(fig_exact / fig_book <= 0.1) << " |\n"
+       << Holds(fig_exact / fig_book <= 0.1) << " |\n"
        << "| exact / double/book, one thread each, whole `-o` PPM runs of the 2,000 spheres at "
        << r.whole_size << " (" << Ms(r.whole_exact_1) << " ms / " << Ms(r.whole_book_1) << " ms) | "
-       << Ratio(whole_ratio) << " | 0.1x | " << Met(whole_ratio <= 0.1) << " |\n"
+       << Ratio(whole_ratio) << " | 0.1x | " << Holds(whole_ratio <= 0.1) << " |\n"
        << "| double/book, two threads against one, Figure 2-10 at " << r.threads_size
        << ", in-process (" << Ms(r.book_1) << " ms / " << Ms(r.book_2) << " ms) | "
-       << Ratio(book_threads) << " | 1.8x | " << Met(book_threads >= 1.8) << " |\n"
+       << Ratio(book_threads) << " | 1.8x | " << Holds(book_threads >= 1.8) << " |\n"
        << "| exact, two threads against one, Figure 2-10 at " << r.threads_size << ", in-process ("
        << Ms(r.exact_1) << " ms / " << Ms(r.exact_2) << " ms) | " << Ratio(exact_threads)
-       << " | 1.8x | " << Met(exact_threads >= 1.8) << " |\n"
+       << " | 1.8x | " << Holds(exact_threads >= 1.8) << " |\n"
        << "| double/book, two threads against one, whole `-o` runs of the 2,000 spheres at "
        << r.whole_size << " (" << Ms(r.whole_book_1) << " ms / " << Ms(r.whole_book_2) << " ms) | "
-       << Ratio(whole_threads) << " | 1.55x | " << Met(whole_threads >= 1.55) << " |\n\n"
+       << Ratio(whole_threads) << " | 1.55x | " << Holds(whole_threads >= 1.55) << " |\n\n"
        << "Whole runs are the program from start to exit (`chapter02_basic SCENE -o FILE.ppm "
           "--size "
        << r.whole_size << "x" << r.whole_size

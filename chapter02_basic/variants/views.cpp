@@ -305,15 +305,21 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         std::vector<ExactFilter::Signs>& certain = signs[static_cast<std::size_t>(w)];
         if (filtered)
             filter.SignsOf(x, y, certain);
-        // The pixel's exact ray, made at the first sign the filter leaves open.
+        // The pixel's exact ray, made at the first sign the filter leaves open, and sphere
+        // i's beta and disc on it, made once.
         std::optional<ExactQuadratic> ray;
-        const auto exact = [&](const ExactSphere& s) -> const ExactQuadratic& {
+        std::size_t ray_sphere = spheres.size();
+        const auto exact = [&](std::size_t i) -> const ExactQuadratic& {
             if (!ray) {
                 const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
                 ray = ExactQuadratic{Dx * Dx + Dy * Dy + d * d, 0, 0, Dx, Dy};
             }
-            ray->beta = s.cx * ray->Dx + s.cy * ray->Dy + s.cz * d;
-            ray->disc = ray->beta * ray->beta - ray->a * s.c;
+            if (ray_sphere != i) {
+                const ExactSphere& s = spheres[i];
+                ray->beta = s.cx * ray->Dx + s.cy * ray->Dy + s.cz * d;
+                ray->disc = ray->beta * ray->beta - ray->a * s.c;
+                ray_sphere = i;
+            }
             return *ray;
         };
         int meets = 0;
@@ -322,7 +328,7 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         for (std::size_t i = 0; i < spheres.size(); ++i) {
             const ExactSphere& s = spheres[i];
             const ExactFilter::Signs* f = filtered ? &certain[i] : nullptr;
-            const int sign = f != nullptr && f->disc != 0 ? f->disc : sgn(exact(s).disc);
+            const int sign = f != nullptr && f->disc != 0 ? f->disc : sgn(exact(i).disc);
             meets += sign > 0;
             tangent = tangent || sign == 0;
             if (sign < 0 || view != View::regions)
@@ -330,7 +336,7 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
             std::optional<Region> region =
                 f != nullptr ? FilteredRegion(sgn(s.c), *f) : std::nullopt;
             if (!region) {
-                const ExactQuadratic& q = exact(s);
+                const ExactQuadratic& q = exact(i);
                 region = SignPlusSqrt(q.beta, -1, q.disc) < 0         ? Region::behind
                          : SignPlusSqrt(q.beta - q.a, -1, q.disc) < 0 ? Region::before_plane
                                                                       : Region::in_scene;
