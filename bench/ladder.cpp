@@ -31,7 +31,7 @@ void Fast(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
 const std::vector<LadderStep>& Ladder() {
     static const std::vector<LadderStep> ladder = {
         {"double/book", "Listing 2-2 as printed, in double, one thread", false, Book<1>},
-        {"double/book, 2 threads", "its loop body over bands of rows on two threads", false,
+        {"double/book, 2 threads", "Listing 2-2 over bands of columns on two threads", false,
          Book<2>},
         {"exact: reference",
          "RenderExact: the filter pixel by pixel over every sphere, GMP "

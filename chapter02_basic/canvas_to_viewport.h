@@ -6,7 +6,7 @@
 namespace cgfs {
 
 // Listing 2-3 (E1, E2, E3): canvas pixel (x, y) to its point on the viewport.
-// A template so that the same lines run in float, double and long double.
+// T, the scalar type: see render.h.
 template <typename T = double>
 Vec3<T> CanvasToViewport(int x, int y, int Cw, int Ch, const Scene& scene) {
     const T Vw = T(scene.Vw), Vh = T(scene.Vh), d = T(scene.d);

@@ -10,7 +10,7 @@
 namespace cgfs {
 
 // Listing 2-5 (E9..E13): the two t where O + tD meets the sphere, or inf, inf.
-// A template so that the same lines run in float, double and long double.
+// T, the scalar type: see render.h.
 template <typename T = double>
 std::pair<T, T> IntersectRaySphere(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
     const T inf = std::numeric_limits<T>::infinity();

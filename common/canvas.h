@@ -4,9 +4,18 @@
 
 #include "color.h"
 
+#include <limits>
 #include <vector>
 
 namespace cgfs {
+
+// The canvas columns x in [first, end) that one call of Render paints: every
+// column by default; a parallel render gives each thread a band of them.
+struct Columns {
+    int first = std::numeric_limits<int>::min();
+    int end = std::numeric_limits<int>::max();
+    bool Hold(int x) const { return first <= x && x < end; }
+};
 
 class Canvas {
   public:

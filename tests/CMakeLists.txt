@@ -35,6 +35,14 @@ if(CGFS_SANITIZE)
   set_tests_properties(window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 
+# An edit of each listing shows in -o on any thread count, in --view image and in the
+# window: the program runs the listings themselves (a copy of the sources, rebuilt).
+if(NOT CGFS_SANITIZE)
+  add_test(NAME listings_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/listings_run_test.sh
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(listings_run PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
+
 # Signals, limits, existing files and memory, against the real binary.
 add_test(NAME signals_and_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh ${program_args})
 set_tests_properties(signals_and_limits PROPERTIES TIMEOUT 300)

@@ -73,11 +73,11 @@ mpq_class Rational(long double v) {
 }
 
 // E11's a, b, c for pixel (x, y) and one sphere, straight from the book, in rationals.
-struct BookQuadratic {
+struct ExactCoefficients {
     mpq_class a, b, c;
     mpq_class At(const mpq_class& t) const { return a * t * t + b * t + c; }
 };
-BookQuadratic QuadraticOf(const ExactNumbers& n, int Cw, int Ch, int x, int y, std::size_t i) {
+ExactCoefficients QuadraticOf(const ExactNumbers& n, int Cw, int Ch, int x, int y, std::size_t i) {
     const mpq_class D[3] = {mpq_class(x) * n.Vw / Cw, mpq_class(y) * n.Vh / Ch, n.d};
     const auto& [Cx, Cy, Cz, r] = n.spheres[i];
     const mpq_class CO[3] = {-Cx, -Cy, -Cz};
@@ -85,7 +85,7 @@ BookQuadratic QuadraticOf(const ExactNumbers& n, int Cw, int Ch, int x, int y, s
             2 * (CO[0] * D[0] + CO[1] * D[1] + CO[2] * D[2]),
             CO[0] * CO[0] + CO[1] * CO[1] + CO[2] * CO[2] - r * r};
 }
-BookQuadratic QuadraticOf(const Scene& scene, int Cw, int Ch, int x, int y, const Sphere& s) {
+ExactCoefficients QuadraticOf(const Scene& scene, int Cw, int Ch, int x, int y, const Sphere& s) {
     return QuadraticOf(NumbersOf(With({s}, scene.Vw, scene.Vh, scene.d)), Cw, Ch, x, y, 0);
 }
 
@@ -100,7 +100,7 @@ ExactNumbers WrittenNumbers(const std::string& file) {
 // Whether t is the smaller (s = -1) or larger (s = +1) root of q, of two distinct roots,
 // rounded to the nearest long double: the quadratic changes sign the root's way between
 // the midpoints to t's neighbours, and a root on a midpoint (a tie) left t even.
-bool IsRoundedRoot(const BookQuadratic& q, int s, long double t) {
+bool IsRoundedRoot(const ExactCoefficients& q, int s, long double t) {
     const long double inf = std::numeric_limits<long double>::infinity();
     const mpq_class below = (Rational(t) + Rational(std::nextafter(t, -inf))) / 2;
     const mpq_class above = (Rational(t) + Rational(std::nextafter(t, inf))) / 2;
@@ -114,7 +114,7 @@ bool IsRoundedRoot(const BookQuadratic& q, int s, long double t) {
 }
 
 // The root by the book's formula E13 in 20000-bit floats, where cancellation costs nothing.
-mpf_class BookRoot(const BookQuadratic& q, int s) {
+mpf_class BookRoot(const ExactCoefficients& q, int s) {
     const mp_bitcnt_t bits = 20000;
     const mpf_class a(q.a, bits), b(q.b, bits), c(q.c, bits);
     const mpf_class disc(b * b - 4 * a * c, bits);
@@ -122,14 +122,14 @@ mpf_class BookRoot(const BookQuadratic& q, int s) {
 }
 
 // Which root of q is the nearest with t >= 1 (-1: t2, +1: t1, 0: none), from 20000-bit roots.
-int NearestRoot(const BookQuadratic& q) {
+int NearestRoot(const ExactCoefficients& q) {
     if (sgn(q.b * q.b - 4 * q.a * q.c) < 0)
         return 0;
     return BookRoot(q, -1) >= 1 ? -1 : BookRoot(q, +1) >= 1 ? +1 : 0;
 }
 
 // Both independent witnesses: the rational bracket, and the 20000-bit root within an ulp.
-void CheckRoot(const BookQuadratic& q, int s, long double t) {
+void CheckRoot(const ExactCoefficients& q, int s, long double t) {
     CHECK(IsRoundedRoot(q, s, t));
     const mpf_class exact = BookRoot(q, s);
     const mpf_class got(Rational(t), 20000);
@@ -219,7 +219,7 @@ TEST_CASE("exact cost: the probe of a root whose formula cancels ends, rounded r
         CHECK(t < 2.1L);
         // The file's decimals, 10^30 exactly, not the double 1e30 (10^30 + 19884624838656).
         const ExactNumbers written = WrittenNumbers(file);
-        const BookQuadratic q = QuadraticOf(written, 8, 8, 0, 0, 0);
+        const ExactCoefficients q = QuadraticOf(written, 8, 8, 0, 0, 0);
         CheckRoot(q, -1, t);
         // The same root straight from the rationals: five comparisons settle all 64 bits.
         ExactRoot root;
@@ -255,7 +255,7 @@ TEST_CASE("exact cost: every variant's probe at the parser's extremes") {
             REQUIRE(run.status == 0);
             if (variant.precision == Precision::exact) {
                 const std::string value = Value(run.out, "closest_t, rounded");
-                const BookQuadratic q = QuadraticOf(WrittenNumbers(file), 8, 8, 0, 0, 0);
+                const ExactCoefficients q = QuadraticOf(WrittenNumbers(file), 8, 8, 0, 0, 0);
                 if (value == "inf") { // a miss: no root t >= 1 in 20000-bit floats either
                     CHECK(NearestRoot(q) == 0);
                     continue;
@@ -295,7 +295,7 @@ TEST_CASE("exact cost: every variant's probe at the ends of its stated range") {
                 continue;
             }
             REQUIRE(probe.sphere == 0);
-            const BookQuadratic q = QuadraticOf(scene, 8, 8, 0, 0, scene.spheres[0]);
+            const ExactCoefficients q = QuadraticOf(scene, 8, 8, 0, 0, scene.spheres[0]);
             REQUIRE(NearestRoot(q) != 0);
             CheckRoot(q, NearestRoot(q), probe.t);
         }
@@ -332,7 +332,7 @@ TEST_CASE("exact cost: RoundToLongDouble's comparisons stay bounded") {
                                       : mpq_class(t_small * Rational(std::ldexp(1.0L, 3 * k)));
         const mpq_class beta = a * (t_small + t_large) / 2, c = a * t_small * t_large;
         const mpq_class disc = beta * beta - a * c;
-        const BookQuadratic q{a, -2 * beta, c};
+        const ExactCoefficients q{a, -2 * beta, c};
         for (const int s : {-1, +1}) {
             int comparisons = 0;
             const long double t = RoundToLongDouble(ExactRoot{a, beta, disc, s}, &comparisons);

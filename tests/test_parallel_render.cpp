@@ -1,4 +1,4 @@
-// --threads: the parallel path runs Listing 2-2's loop body over columns, and its
+// --threads: the parallel path runs Listing 2-2 itself over bands of columns, and its
 // image is Render's, bit for bit, for every thread count; progress and cancel.
 
 #include "program/app.h"
@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cfenv>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -66,6 +67,48 @@ TEST_CASE("parallel render: Render's image for every thread count") {
     Render(Figure2_10Scene(), listing);
     RenderParallel(Figure2_10Scene(), parallel, RenderControl{3, nullptr, nullptr});
     CHECK(parallel.Pixels() == listing.Pixels());
+}
+
+namespace {
+
+// A formula in Listing 2-5's place that counts the rays through each pixel.
+std::vector<std::atomic<int>> rays_through(17 * 13);
+struct CountRays {
+    static std::pair<double, double> IntersectRaySphere(Vec3<double>, Vec3<double> D,
+                                                        const Sphere&) {
+        // V_w = C_w and V_h = C_h make D = (C_x, C_y, d) exactly.
+        ++rays_through[static_cast<std::size_t>(ScreenY(13, int(D.y)) * 17 +
+                                                ScreenX(17, int(D.x)))];
+        const double inf = std::numeric_limits<double>::infinity();
+        return {inf, inf};
+    }
+};
+
+} // namespace
+
+TEST_CASE("parallel render: Render itself paints each band, one ray per pixel") {
+    Scene one;
+    one.Vw = 17;
+    one.Vh = 13;
+    one.spheres = {{{0, 0, 5}, 1, {255, 0, 0}}};
+    for (int threads : {1, 2, 3, 7}) {
+        for (auto& n : rays_through)
+            n = 0;
+        Canvas canvas(17, 13);
+        RenderParallel<double, CountRays>(one, canvas,
+                                          RenderControl{threads, [](double) {}, nullptr});
+        for (const auto& n : rays_through)
+            CHECK(n.load() == 1);
+    }
+    // Columns: Render paints the band it is given and nothing else.
+    Scene red = one;
+    red.background_color = {255, 0, 0};
+    Canvas canvas(17, 13);
+    Render(red, canvas, Columns{-3, 2});
+    for (int Sy = 0; Sy < 13; ++Sy)
+        for (int Sx = 0; Sx < 17; ++Sx)
+            CHECK(canvas.At(Sx, Sy) ==
+                  (Sx >= 8 - 3 && Sx < 8 + 2 ? red.background_color : Color{}));
 }
 
 TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") {

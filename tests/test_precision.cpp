@@ -355,7 +355,7 @@ TEST_CASE("RenderVariant: the quadratic chosen is the one that runs") {
     RenderVariant({Precision::float_, Quadratic::book}, scene, book);
     RenderVariant({Precision::float_, Quadratic::stable}, scene, stable);
     Canvas direct(64, 64);
-    Render<float, IntersectRaySphere<float>>(scene, direct);
+    Render<float>(scene, direct);
     CHECK(DifferingPixels(book, direct) == 0);
     CHECK(DifferingPixels(book, reference) > 100);
     CHECK(DifferingPixels(stable, reference) <= 4);

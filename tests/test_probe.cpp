@@ -260,13 +260,13 @@ TEST_CASE("probe: the chosen sphere is TraceRay's, pixel for pixel") {
     scene.spheres.push_back({{0, 0, -3}, 2, {40, 50, 60}});
     scene.spheres.push_back({{2, 0, 4}, 1, {70, 80, 90}}); // blue's twin: blue keeps it
     const int Cw = 61, Ch = 47;
-    auto check_all = [&]<typename T, auto Intersect>(const Variant& variant) {
+    auto check_all = [&]<typename T, typename Formula>(const Variant& variant) {
         int hits = 0;
         for (int x = -Cw / 2; x < (Cw + 1) / 2; ++x)
             for (int y = -Ch / 2; y < (Ch + 1) / 2; ++y) {
-                const Color traced = TraceRay<T, Intersect>(
-                    Vec3<T>(0, 0, 0), CanvasToViewport<T>(x, y, Cw, Ch, scene), T(1),
-                    std::numeric_limits<T>::infinity(), scene);
+                const Color traced =
+                    TraceRay<T, Formula>(Vec3<T>(0, 0, 0), CanvasToViewport<T>(x, y, Cw, Ch, scene),
+                                         T(1), std::numeric_limits<T>::infinity(), scene);
                 const ProbeResult r = Probe(scene, Cw, Ch, x, y, variant);
                 CHECK(r.Cx == x);
                 CHECK(r.Cy == y);
@@ -281,14 +281,12 @@ TEST_CASE("probe: the chosen sphere is TraceRay's, pixel for pixel") {
             }
         CHECK(hits > Cw * Ch / 10);
     };
-    check_all.operator()<double, IntersectRaySphere<double>>(kDouble);
-    check_all.operator()<float, IntersectRaySphere<float>>(kFloat);
-    check_all.operator()<long double, IntersectRaySphere<long double>>(kLongDouble);
-    check_all.operator()<double, IntersectRaySphereStable<double>>(
-        Variant{Precision::double_, Quadratic::stable});
-    check_all.operator()<float, IntersectRaySphereStable<float>>(
-        Variant{Precision::float_, Quadratic::stable});
-    check_all.operator()<long double, IntersectRaySphereStable<long double>>(
+    check_all.operator()<double, BookQuadratic>(kDouble);
+    check_all.operator()<float, BookQuadratic>(kFloat);
+    check_all.operator()<long double, BookQuadratic>(kLongDouble);
+    check_all.operator()<double, StableQuadratic>(Variant{Precision::double_, Quadratic::stable});
+    check_all.operator()<float, StableQuadratic>(Variant{Precision::float_, Quadratic::stable});
+    check_all.operator()<long double, StableQuadratic>(
         Variant{Precision::long_double, Quadratic::stable});
 }
 
@@ -469,8 +467,7 @@ template <typename T> bool Same(T a, T b) {
 // E13 from the probe's own a, b and discriminant, in Listing 2-5's operations: its roots
 // come out bit for bit unless QuadraticCoefficients or BookDiscriminant strayed from it.
 template <typename T> void CheckBookRoots(const Scene& scene, int Cw, int Ch, int x, int y) {
-    const PixelProbe<T> p =
-        ProbePixel<T, IntersectRaySphere<T>, BookDiscriminant<T>>(scene, Cw, Ch, x, y);
+    const PixelProbe<T> p = ProbePixel<T, BookQuadratic>(scene, Cw, Ch, x, y);
     for (const SphereProbe<T>& s : p.spheres) {
         const T a = s.quadratic.a, b = s.quadratic.b, discriminant = s.discriminant;
         if (discriminant < 0) {

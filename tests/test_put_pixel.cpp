@@ -33,13 +33,16 @@ std::pair<int, int> PaintedPixel(int Cw, int Ch, int x, int y) {
     return found;
 }
 
-// Listing 2-5's place in Render, recording each ray's D instead of intersecting.
+// A formula in Listing 2-5's place, recording each ray's D instead of intersecting.
 std::vector<Vec3<double>> traced;
-std::pair<double, double> RecordRay(Vec3<double>, Vec3<double> D, const Sphere&) {
-    traced.push_back(D);
-    const double inf = std::numeric_limits<double>::infinity();
-    return {inf, inf};
-}
+struct RecordRay {
+    static std::pair<double, double> IntersectRaySphere(Vec3<double>, Vec3<double> D,
+                                                        const Sphere&) {
+        traced.push_back(D);
+        const double inf = std::numeric_limits<double>::infinity();
+        return {inf, inf};
+    }
+};
 
 } // namespace
 

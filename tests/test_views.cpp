@@ -114,8 +114,7 @@ TEST_CASE("views: discriminant counts the spheres each line meets, and marks tan
         const Canvas c = View_(View::discriminant, kDoubleBook, s, 40, 30);
         long mismatches = 0;
         ForEachCanvasPixel(40, 30, [&](int x, int y) {
-            const auto p = ProbePixel<double, IntersectRaySphere<double>, BookDiscriminant<double>>(
-                s, 40, 30, x, y);
+            const auto p = ProbePixel<double, BookQuadratic>(s, 40, 30, x, y);
             int meets = 0;
             bool tangent_here = false;
             for (std::size_t i = 0; i < p.spheres.size(); ++i) {
@@ -176,8 +175,7 @@ TEST_CASE("views: regions is Table 2-1's region of the smallest root") {
     const Canvas c = View_(View::regions, kDoubleBook, crossing, 60, 60);
     long mismatches = 0, before_plane = 0;
     ForEachCanvasPixel(60, 60, [&](int x, int y) {
-        const auto p = ProbePixel<double, IntersectRaySphere<double>, BookDiscriminant<double>>(
-            crossing, 60, 60, x, y);
+        const auto p = ProbePixel<double, BookQuadratic>(crossing, 60, 60, x, y);
         double smallest = std::numeric_limits<double>::infinity();
         for (const auto& s : p.spheres)
             smallest = std::min({smallest, s.t1, s.t2});

@@ -48,4 +48,12 @@ std::pair<T, T> IntersectRaySphereStable(Vec3<T> O, Vec3<T> D, const Sphere& sph
     return StableRoots(abc.a, abc.b, abc.c, discriminant);
 }
 
+// --quadratic stable as TraceRay calls it: Formula::IntersectRaySphere (trace_ray.h).
+struct StableQuadratic {
+    template <typename T>
+    static std::pair<T, T> IntersectRaySphere(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {
+        return IntersectRaySphereStable(O, D, sphere);
+    }
+};
+
 } // namespace cgfs

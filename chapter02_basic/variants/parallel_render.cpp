@@ -17,24 +17,21 @@
 
 namespace cgfs {
 
-void ForEachColumn(int Cw, const RenderControl& control,
-                   const std::function<void(int worker, int x)>& column) {
+void ForEachColumnBand(int Cw, const RenderControl& control,
+                       const std::function<void(int worker, Columns band)>& band) {
     // Bands of adjacent columns, so that two threads seldom write one cache line of a row.
     constexpr int kBand = 32;
     const int first = -Cw / 2, bands = (Cw + kBand - 1) / kBand;
-    ForEachIndex(bands, control, [&](int worker, int band) {
-        for (int x = first + band * kBand; x < first + std::min(Cw, (band + 1) * kBand); x++)
-            column(worker, x);
+    ForEachIndex(bands, control, [&](int worker, int i) {
+        band(worker, {first + i * kBand, first + std::min(Cw, (i + 1) * kBand)});
     });
 }
 
-void ForEachRow(int Ch, const RenderControl& control,
-                const std::function<void(int worker, int y)>& row) {
-    constexpr int kBand = 8;
-    const int first = -Ch / 2, bands = (Ch + kBand - 1) / kBand;
-    ForEachIndex(bands, control, [&](int worker, int band) {
-        for (int y = first + band * kBand; y < first + std::min(Ch, (band + 1) * kBand); y++)
-            row(worker, y);
+void ForEachColumn(int Cw, const RenderControl& control,
+                   const std::function<void(int worker, int x)>& column) {
+    ForEachColumnBand(Cw, control, [&](int worker, Columns band) {
+        for (int x = band.first; x < band.end; x++)
+            column(worker, x);
     });
 }
 

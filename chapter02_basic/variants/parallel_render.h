@@ -1,15 +1,12 @@
 #pragma once
-// Listing 2-2's loop body (CanvasToViewport, TraceRay, PutPixel) over bands of
-// the canvas's rows on several threads; TEST_CASE("parallel render: Render's
-// image for every thread count") keeps its image equal to Render's.
+// Renders on several threads: Listing 2-2 over bands of the canvas's columns, and
+// the scheduler that the exact image and the views share.
 
 #include "canvas.h"
-#include "canvas_to_viewport.h"
+#include "render.h"
 #include "render_control.h"
-#include "trace_ray.h"
 
 #include <functional>
-#include <limits>
 
 namespace cgfs {
 
@@ -21,34 +18,21 @@ namespace cgfs {
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task);
 
-// ForEachIndex over the x of Listing 2-2's outer loop, in bands of adjacent columns.
+// ForEachIndex over bands of adjacent x of Listing 2-2's outer loop, left to right.
+void ForEachColumnBand(int Cw, const RenderControl& control,
+                       const std::function<void(int worker, Columns band)>& band);
+
+// ForEachColumnBand, one x at a time.
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column);
 
-// ForEachIndex over the y of Listing 2-2's inner loop, in bands of adjacent rows.
-void ForEachRow(int Ch, const RenderControl& control,
-                const std::function<void(int worker, int y)>& row);
-
-// Listing 2-2's loop body for row y of the canvas, x from left to right: the same pixels
-// in the order the canvas stores them. Its constants are its own locals (through a closure,
-// each store of a pixel's bytes would make the compiler load them again).
-template <typename T, auto Intersect> void RenderRow(const Scene& scene, Canvas& canvas, int y) {
-    const int Cw = canvas.Cw(), Ch = canvas.Ch();
-    const T inf = std::numeric_limits<T>::infinity();
-
-    Vec3<T> O(0, 0, 0);
-    for (int x = -Cw / 2; x < (Cw + 1) / 2; x++) {
-        Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
-        Color color = TraceRay<T, Intersect>(O, D, T(1), inf, scene);
-        canvas.PutPixel(x, y, color);
-    }
-}
-
-// Listing 2-2's loops over bands of rows on several threads: the same pixels as Render's.
-template <typename T = double, auto Intersect = IntersectRaySphere<T>>
+// Listing 2-2 itself (render.h) on control's threads: each band of adjacent columns is one
+// call of Render that paints only that band, so the image is Render's for every thread count.
+template <typename T = double, typename Formula = BookQuadratic>
 void RenderParallel(const Scene& scene, Canvas& canvas, const RenderControl& control) {
-    ForEachRow(canvas.Ch(), control,
-               [&scene, &canvas](int, int y) { RenderRow<T, Intersect>(scene, canvas, y); });
+    ForEachColumnBand(canvas.Cw(), control, [&scene, &canvas](int, Columns band) {
+        Render<T, Formula>(scene, canvas, band);
+    });
 }
 
 } // namespace cgfs

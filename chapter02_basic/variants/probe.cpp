@@ -2,8 +2,6 @@
 
 #include "exact_rational.h"
 #include "exact_render.h"
-#include "intersect_ray_sphere.h"
-#include "intersect_ray_sphere_stable.h"
 
 #include <gmpxx.h>
 
@@ -84,28 +82,6 @@ void Line(std::ostream& out, const std::string& name, const std::string& value) 
     for (std::size_t i = name.size(); i < kNameWidth; ++i)
         out << ' ';
     out << value << '\n';
-}
-
-// Calls f.template operator()<T, IntersectRaySphere, Discriminant>() for the
-// variant's floating-point arithmetic: the one place that lists the formulas.
-template <typename T, typename F> decltype(auto) WithQuadratic(Quadratic quadratic, F&& f) {
-    if (quadratic == Quadratic::stable)
-        return f.template operator()<T, IntersectRaySphereStable<T>, StableDiscriminant<T>>();
-    return f.template operator()<T, IntersectRaySphere<T>, BookDiscriminant<T>>();
-}
-
-template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) {
-    switch (variant.precision) {
-    case Precision::float_:
-        return WithQuadratic<float>(variant.quadratic, f);
-    case Precision::long_double:
-        return WithQuadratic<long double>(variant.quadratic, f);
-    case Precision::double_:
-        break;
-    case Precision::exact:
-        throw std::logic_error("--probe: the exact variant has no formula"); // handled apart
-    }
-    return WithQuadratic<double>(variant.quadratic, f);
 }
 
 template <typename T>
@@ -306,12 +282,11 @@ ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Varian
             x, y, trace.sphere,
             trace.sphere < 0 ? std::numeric_limits<long double>::infinity() : trace.t, trace.color};
     }
-    return WithFormula(
-        variant, [&]<typename T, auto Intersect, auto Discriminant>() {
-            const PixelProbe<T> p = ProbePixel<T, Intersect, Discriminant>(scene, Cw, Ch, x, y);
-            return ProbeResult{p.Cx, p.Cy, p.closest_sphere, static_cast<long double>(p.closest_t),
-                               p.color};
-        });
+    return WithFormula(variant, [&]<typename T, typename Formula>() {
+        const PixelProbe<T> p = ProbePixel<T, Formula>(scene, Cw, Ch, x, y);
+        return ProbeResult{p.Cx, p.Cy, p.closest_sphere, static_cast<long double>(p.closest_t),
+                           p.color};
+    });
 }
 
 std::string ProbeSummary(const ProbeResult& r, const Variant& variant) {
@@ -340,11 +315,9 @@ void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, in
         CheckProbeCoordinates(Cw, Ch, x, y);
         return PrintExactProbe(out, scene, Cw, Ch, x, y, decimals);
     }
-    WithFormula(
-        variant, [&]<typename T, auto Intersect, auto Discriminant>() {
-            PrintPixelProbe(out, scene, Cw, Ch,
-                            ProbePixel<T, Intersect, Discriminant>(scene, Cw, Ch, x, y), variant);
-        });
+    WithFormula(variant, [&]<typename T, typename Formula>() {
+        PrintPixelProbe(out, scene, Cw, Ch, ProbePixel<T, Formula>(scene, Cw, Ch, x, y), variant);
+    });
 }
 
 } // namespace cgfs

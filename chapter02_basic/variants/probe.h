@@ -14,6 +14,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -45,12 +46,21 @@ template <typename T> T BookDiscriminant(const RaySphereQuadratic<T>& q, Vec3<T>
     return q.b * q.b - 4 * q.a * q.c;
 }
 
+// The discriminant that Formula's IntersectRaySphere computes, on its own.
+template <typename Formula, typename T>
+T DiscriminantOf(const RaySphereQuadratic<T>& q, Vec3<T> D, const Sphere& sphere) {
+    if constexpr (std::is_same_v<Formula, StableQuadratic>)
+        return StableDiscriminant(q, D, sphere);
+    else
+        return BookDiscriminant(q, D, sphere);
+}
+
 // Throws UsageError (exit 2 on the command line) unless OnCanvas(Cw, Ch, x, y).
 void CheckProbeCoordinates(int Cw, int Ch, int x, int y);
 
-// Listing 2-2's body for one pixel with IntersectRaySphere and Discriminant of one formula,
+// Listing 2-2's body for one pixel with one formula's IntersectRaySphere and discriminant,
 // Listing 2-4's choice copied to keep each root's test, which TraceRay does not return.
-template <typename T, auto IntersectRaySphere, auto Discriminant>
+template <typename T, typename Formula>
 PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
     CheckProbeCoordinates(Cw, Ch, x, y);
     PixelProbe<T> p{};
@@ -66,8 +76,8 @@ PixelProbe<T> ProbePixel(const Scene& scene, int Cw, int Ch, int x, int y) {
         const Sphere& sphere = scene.spheres[i];
         SphereProbe<T> s{};
         s.quadratic = QuadraticCoefficients(p.O, p.D, sphere);
-        s.discriminant = Discriminant(s.quadratic, p.D, sphere);
-        std::tie(s.t1, s.t2) = IntersectRaySphere(p.O, p.D, sphere);
+        s.discriminant = DiscriminantOf<Formula>(s.quadratic, p.D, sphere);
+        std::tie(s.t1, s.t2) = Formula::IntersectRaySphere(p.O, p.D, sphere);
         // Listing 2-4's tests, copied: "probe: the chosen sphere is TraceRay's" keeps them equal.
         s.t1_in_range = p.t_min <= s.t1 && s.t1 <= p.t_max;
         s.t2_in_range = p.t_min <= s.t2 && s.t2 <= p.t_max;

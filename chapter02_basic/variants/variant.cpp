@@ -1,8 +1,6 @@
 #include "variant.h"
 
 #include "exact_render.h"
-#include "intersect_ray_sphere.h"
-#include "intersect_ray_sphere_stable.h"
 #include "parallel_render.h"
 #include "render.h"
 
@@ -74,25 +72,6 @@ bool Holds(Precision precision, const std::vector<Value>& values) {
     return true;
 }
 
-// Listing 2-2 itself on one thread; on more, or with progress or cancel, its loop body
-// over columns (parallel_render.h), pixel for pixel the same image.
-template <typename T, auto Intersect>
-void RenderWith(const Scene& scene, Canvas& canvas, const RenderControl& control) {
-    if (control.Plain())
-        Render<T, Intersect>(scene, canvas);
-    else
-        RenderParallel<T, Intersect>(scene, canvas, control);
-}
-
-template <typename T>
-void RenderWith(Quadratic quadratic, const Scene& scene, Canvas& canvas,
-                const RenderControl& control) {
-    if (quadratic == Quadratic::stable)
-        RenderWith<T, IntersectRaySphereStable<T>>(scene, canvas, control);
-    else
-        RenderWith<T, IntersectRaySphere<T>>(scene, canvas, control);
-}
-
 } // namespace
 
 MagnitudeRange DerivedRange(Precision precision) {
@@ -154,16 +133,14 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
 
 void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
                    const RenderControl& control, const SceneDecimals* decimals) {
-    switch (variant.precision) {
-    case Precision::float_:
-        return RenderWith<float>(variant.quadratic, scene, canvas, control);
-    case Precision::double_:
-        return RenderWith<double>(variant.quadratic, scene, canvas, control);
-    case Precision::long_double:
-        return RenderWith<long double>(variant.quadratic, scene, canvas, control);
-    case Precision::exact:
+    if (variant.precision == Precision::exact)
         return RenderExactFast(scene, canvas, nullptr, control, decimals);
-    }
+    WithFormula(variant, [&]<typename T, typename Formula>() {
+        if (control.Plain())
+            Render<T, Formula>(scene, canvas);
+        else
+            RenderParallel<T, Formula>(scene, canvas, control);
+    });
 }
 
 } // namespace cgfs

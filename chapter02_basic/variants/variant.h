@@ -4,11 +4,14 @@
 
 #include "canvas.h"
 #include "decimal.h"
+#include "intersect_ray_sphere_stable.h"
 #include "render_control.h"
 #include "scene.h"
+#include "trace_ray.h"
 
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,28 @@ std::string Name(Quadratic quadratic);
 std::string Name(const Variant& variant);
 std::optional<Precision> ParsePrecision(const std::string& text);
 std::optional<Quadratic> ParseQuadratic(const std::string& text);
+
+// The one place that lists the formulas: f.template operator()<T, Formula>() for the
+// variant's scalar type and quadratic (BookQuadratic in trace_ray.h, StableQuadratic in
+// intersect_ray_sphere_stable.h). exact has neither; its renders and probe go their own way.
+template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) {
+    const auto with = [&]<typename T>() -> decltype(auto) {
+        if (variant.quadratic == Quadratic::stable)
+            return f.template operator()<T, StableQuadratic>();
+        return f.template operator()<T, BookQuadratic>();
+    };
+    switch (variant.precision) {
+    case Precision::float_:
+        return with.template operator()<float>();
+    case Precision::long_double:
+        return with.template operator()<long double>();
+    case Precision::double_:
+        break;
+    case Precision::exact:
+        throw std::logic_error("the exact variant has no formula");
+    }
+    return with.template operator()<double>();
+}
 
 // Every variant, double/book first, in the accuracy study's order (the window has its own).
 const std::vector<Variant>& AllVariants();

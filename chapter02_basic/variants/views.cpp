@@ -147,8 +147,8 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
     }
 }
 
-// Listings 2-3 to 2-5 in T with one formula (Intersect, and the probe's Discriminant).
-template <typename T, auto Intersect, auto Discriminant>
+// Listings 2-3 to 2-5 in T with one formula (its IntersectRaySphere and discriminant).
+template <typename T, typename Formula>
 void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
                      const RenderControl& control) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
@@ -158,11 +158,12 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         const Scene indexed = IndexedScene(scene);
         const auto closest_t = [&](int x, int y) {
             const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
-            const int chosen = IndexOf(TraceRay<T, Intersect>(O, D, T(1), inf, indexed));
+            const int chosen = IndexOf(TraceRay<T, Formula>(O, D, T(1), inf, indexed));
             if (chosen < 0)
                 return std::numeric_limits<double>::infinity();
             // The root TraceRay kept: the chosen sphere's smallest in [t_min, t_max] (Listing 2-4).
-            const auto [t1, t2] = Intersect(O, D, scene.spheres[static_cast<std::size_t>(chosen)]);
+            const auto [t1, t2] =
+                Formula::IntersectRaySphere(O, D, scene.spheres[static_cast<std::size_t>(chosen)]);
             T kept = inf;
             for (const T t : {t1, t2})
                 if (T(1) <= t && t <= inf && t < kept)
@@ -189,11 +190,12 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         long double smallest = std::numeric_limits<long double>::infinity();
         for (const Sphere& sphere : scene.spheres) {
             if (view == View::discriminant) {
-                const T disc = Discriminant(QuadraticCoefficients(O, D, sphere), D, sphere);
+                const T disc =
+                    DiscriminantOf<Formula>(QuadraticCoefficients(O, D, sphere), D, sphere);
                 meets += disc > 0;
                 tangent = tangent || disc == 0;
             } else {
-                const auto [t1, t2] = Intersect(O, D, sphere);
+                const auto [t1, t2] = Formula::IntersectRaySphere(O, D, sphere);
                 smallest = std::min(
                     {smallest, static_cast<long double>(t1), static_cast<long double>(t2)});
             }
@@ -202,17 +204,6 @@ void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
                         view == View::discriminant ? MeetsColor(meets, tangent)
                                                    : RegionColor(RegionOf(smallest), scene));
     });
-}
-
-template <typename T>
-void RenderFloatView(Quadratic quadratic, View view, const Scene& scene, Canvas& canvas,
-                     ViewStats* stats, const RenderControl& control) {
-    if (quadratic == Quadratic::stable)
-        RenderFloatView<T, IntersectRaySphereStable<T>, StableDiscriminant<T>>(view, scene, canvas,
-                                                                               stats, control);
-    else
-        RenderFloatView<T, IntersectRaySphere<T>, BookDiscriminant<T>>(view, scene, canvas, stats,
-                                                                       control);
 }
 
 // E11 in rationals, for the ray D of one pixel: a t^2 - 2 beta t + c = 0 with
@@ -445,16 +436,11 @@ void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& c
         return RenderVariant(variant, scene, canvas, control, decimals);
     if (view == View::error)
         return RenderErrorView(variant, scene, canvas, stats, control, decimals);
-    switch (variant.precision) {
-    case Precision::float_:
-        return RenderFloatView<float>(variant.quadratic, view, scene, canvas, stats, control);
-    case Precision::double_:
-        return RenderFloatView<double>(variant.quadratic, view, scene, canvas, stats, control);
-    case Precision::long_double:
-        return RenderFloatView<long double>(variant.quadratic, view, scene, canvas, stats, control);
-    case Precision::exact:
+    if (variant.precision == Precision::exact)
         return RenderExactView(view, scene, canvas, stats, control, decimals, true);
-    }
+    WithFormula(variant, [&]<typename T, typename Formula>() {
+        RenderFloatView<T, Formula>(view, scene, canvas, stats, control);
+    });
 }
 
 std::string Legend(View view, const ViewStats& stats) {
