@@ -2,8 +2,8 @@
 # timed and compared pixel for pixel with the exact image (docs/accuracy.md).
 # And the performance page (docs/performance.md): the ladder to the fastest exact image.
 add_library(cgfs_bench STATIC bench_common.cpp ladder.cpp)
-target_include_directories(cgfs_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgfs_bench PUBLIC chapter02)
+
+target_link_libraries(cgfs_bench PUBLIC cgfs_program)
 add_executable(accuracy_study accuracy_study.cpp)
 target_link_libraries(accuracy_study PRIVATE cgfs_bench)
 add_executable(performance performance.cpp)

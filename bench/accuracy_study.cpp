@@ -2,13 +2,13 @@
 // on the Figure 2-10 scene and on every extreme scene, timed, and compared pixel
 // for pixel with the exact image.
 
-#include "bench_common.h"
-#include "image_file.h"
-#include "program/progress.h"
-#include "program/scene_file.h"
-#include "variants/exact_rational.h"
-#include "variants/exact_render.h"
-#include "variants/variant.h"
+#include "bench/bench_common.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/program/progress.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/image_file.h"
 
 #include <gmpxx.h>
 
@@ -45,7 +45,7 @@ struct StudyOptions {
     int threads = 1;               // --threads N: 1 keeps Listing 2-2's own loop
 };
 
-using StudyError = UsageError; // bad input: exit 2
+using StudyError = BenchOptionError; // bad input: exit 2
 
 const char* kUsage =
     R"(Usage: accuracy_study [--write-docs DIR] [--reps N] [--size N] [--scenes DIR]
@@ -911,8 +911,8 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
           "([`intersect_ray_sphere.h`](../chapter02_basic/intersect_ray_sphere.h)).\n"
           "- stable: the discriminant in the geometric form of Haines, Guenther and "
           "Akenine-Moeller (Ray Tracing Gems, ch. 7), $4a(r^2 - \\lvert \\ell \\rvert^2)$, and the "
-          "roots $q/a$ and $c/q$ ([`intersect_ray_sphere_stable.h`]"
-          "(../chapter02_basic/variants/intersect_ray_sphere_stable.h)).\n"
+          "roots $q/a$ and $c/q$ ([`arithmetic/intersect_ray_sphere_stable.h`]"
+          "(../chapter02_basic/arithmetic/intersect_ray_sphere_stable.h)).\n"
           "- exact: every decision of Listings 2-2 and 2-4 mathematically true for the scene "
           "as written (each decimal exactly, digits over a power of ten) and the rational rays "
           "of E1..E3; a floating-point filter whose proven bound covers the inputs' rounding "

@@ -1,4 +1,4 @@
-#include "bench_common.h"
+#include "bench/bench_common.h"
 
 #include <fstream>
 
@@ -9,11 +9,11 @@ namespace fs = std::filesystem;
 int ParseInt(const std::string& option, const std::string& text, int low, int high) {
     if (text.empty() || text.size() > 5 ||
         text.find_first_not_of("0123456789") != std::string::npos)
-        throw UsageError(option + " '" + text + "': expected a whole number");
+        throw BenchOptionError(option + " '" + text + "': expected a whole number");
     const int value = std::stoi(text);
     if (value < low || value > high)
-        throw UsageError(option + " '" + text + "': must be " + std::to_string(low) + ".." +
-                         std::to_string(high));
+        throw BenchOptionError(option + " '" + text + "': must be " + std::to_string(low) + ".." +
+                               std::to_string(high));
     return value;
 }
 

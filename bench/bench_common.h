@@ -9,7 +9,7 @@
 namespace cgfs {
 
 // A bad command line: exit 2.
-struct UsageError : std::runtime_error {
+struct BenchOptionError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
@@ -18,7 +18,7 @@ struct WriteError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// `text` as a whole number in [low, high]; throws UsageError naming the option otherwise.
+// `text` as a whole number in [low, high]; throws BenchOptionError naming the option otherwise.
 int ParseInt(const std::string& option, const std::string& text, int low, int high);
 
 // Writes the file through a temporary renamed over it; throws WriteError.

@@ -1,8 +1,8 @@
-#include "ladder.h"
+#include "bench/ladder.h"
 
-#include "variants/exact_lanes.h"
-#include "variants/exact_render.h"
-#include "variants/variant.h"
+#include "chapter02_basic/exact/fast/lanes.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/variants/variant.h"
 
 #include <stdexcept>
 

@@ -3,9 +3,9 @@
 // image, each a render of its own; the benchmark times them and tests/test_performance_doc.cpp
 // re-renders the page's image claims with the same steps.
 
-#include "canvas.h"
-#include "scene.h"
-#include "variants/decimal.h"
+#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/scene.h"
+#include "common/canvas.h"
 
 #include <string>
 #include <vector>

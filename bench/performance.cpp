@@ -2,15 +2,15 @@
 // the fastest exact image, the cost as canvas, spheres and threads grow, whole -o runs of
 // the program, and where such a run's time goes besides the render.
 
-#include "bench_common.h"
-#include "image_file.h"
-#include "ladder.h"
-#include "program/progress.h"
-#include "program/scene_file.h"
-#include "variants/exact_lanes.h"
-#include "variants/exact_render.h"
-#include "variants/variant.h"
-#include "variants/views.h"
+#include "bench/bench_common.h"
+#include "bench/ladder.h"
+#include "chapter02_basic/exact/fast/lanes.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/program/progress.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/variant.h"
+#include "chapter02_basic/variants/views.h"
+#include "common/image_file.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -69,7 +69,7 @@ Options ParseOptions(int argc, char** argv) {
         const std::string arg = argv[i];
         const auto value = [&]() -> std::string {
             if (i + 1 >= argc)
-                throw UsageError("option '" + arg + "' needs a value");
+                throw BenchOptionError("option '" + arg + "' needs a value");
             return argv[++i];
         };
         if (arg == "--write-docs")
@@ -84,10 +84,11 @@ Options ParseOptions(int argc, char** argv) {
             std::cout << kUsage;
             std::exit(0);
         } else
-            throw UsageError("unknown option '" + arg + "'");
+            throw BenchOptionError("unknown option '" + arg + "'");
     }
     if (options.reps % 2 == 0)
-        throw UsageError("--reps " + std::to_string(options.reps) + ": must be odd, for a median");
+        throw BenchOptionError("--reps " + std::to_string(options.reps) +
+                               ": must be odd, for a median");
     return options;
 }
 
@@ -183,13 +184,13 @@ double WholeRun(const std::string& program, const std::vector<std::string>& args
     const int error = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (error != 0)
-        throw UsageError(program + ": cannot run: " + std::strerror(error));
+        throw BenchOptionError(program + ": cannot run: " + std::strerror(error));
     int status = 0;
     waitpid(pid, &status, 0);
     const double ms = Since(start);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw UsageError(program + " " + args.front() + " ...: failed (status " +
-                         std::to_string(status) + ")");
+        throw BenchOptionError(program + " " + args.front() + " ...: failed (status " +
+                               std::to_string(status) + ")");
     return ms;
 }
 
@@ -711,9 +712,10 @@ std::string Markdown(const Results& r, const Options& options) {
        << "Figure 2-10 at " << r.threads_size << " x " << r.threads_size << "; the machine has "
        << r.machine.logical_cpus
        << " hardware threads. Each thread count renders into a canvas of its own, and the "
-          "threads are kept between renders (`WorkerPool` in `parallel_render.cpp`). Each "
+          "threads are kept between renders (`WorkerPool` in `parallel/render_parallel.cpp`). Each "
           "thread takes a contiguous share of the bands of rows and, its own done, helps "
-          "another from the far end of that one (`shares.h`). Handed out one band at a time, "
+          "another from the far end of that one (`parallel/work_shares.h`). Handed out one band at "
+          "a time, "
           "neighbouring bands went to both threads, and the exact image, whose frame is a few "
           "milliseconds, ran no faster on two threads than on one: timed inside the render, "
           "each thread was busy as long as one thread alone, for half the bands. Writing each "
@@ -782,7 +784,7 @@ int main(int argc, char** argv) {
             std::cerr << "wrote " << (dir / "performance.md").string() << " and its plots\n";
         }
         return 0;
-    } catch (const UsageError& e) {
+    } catch (const BenchOptionError& e) {
         std::cerr << "performance: error: " << e.what() << "\n";
         return 2;
     } catch (const WriteError& e) {

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "scene.h"
-#include "vec3.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/vec3.h"
 
 namespace cgfs {
 

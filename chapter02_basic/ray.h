@@ -1,6 +1,6 @@
 #pragma once
 
-#include "vec3.h"
+#include "chapter02_basic/vec3.h"
 
 namespace cgfs {
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "canvas.h"
-#include "canvas_to_viewport.h"
-#include "trace_ray.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/trace_ray.h"
+#include "common/canvas.h"
 
 #include <limits>
 

@@ -2,7 +2,7 @@
 // What a Chapter 2 scene holds, and nothing more: the viewport, the projection
 // plane's distance, the background, and spheres with center, radius and color.
 
-#include "color.h"
+#include "common/color.h"
 
 #include <glm/vec3.hpp>
 

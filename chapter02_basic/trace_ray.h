@@ -1,8 +1,8 @@
 #pragma once
 
-#include "intersect_ray_sphere.h"
-#include "scene.h"
-#include "vec3.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/vec3.h"
 
 #include <limits>
 #include <utility>
@@ -10,7 +10,7 @@
 namespace cgfs {
 
 // The formula TraceRay solves Listing 2-5's quadratic with: the book's, as printed.
-// variants/intersect_ray_sphere_stable.h has StableQuadratic, with the same member.
+// arithmetic/intersect_ray_sphere_stable.h has StableQuadratic, with the same member.
 struct BookQuadratic {
     template <typename T>
     static std::pair<T, T> IntersectRaySphere(Vec3<T> O, Vec3<T> D, const Sphere& sphere) {

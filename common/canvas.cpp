@@ -1,4 +1,4 @@
-#include "canvas.h"
+#include "common/canvas.h"
 
 #include <stdexcept>
 

@@ -2,7 +2,7 @@
 // The canvas of Chapter 1: Cw x Ch pixels, addressed by PutPixel in centered
 // coordinates (x right, y up), stored row by row from the top-left corner.
 
-#include "color.h"
+#include "common/color.h"
 
 #include <limits>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "image_file.h"
+#include "common/image_file.h"
 
-#include "printable.h"
+#include "common/printable.h"
 
 #include <png.h>
 #include <stb_image.h>

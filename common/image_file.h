@@ -2,7 +2,7 @@
 // Writing a canvas as PNG or binary PPM, chosen by the file's extension, and
 // reading a PNG back (for tests and the accuracy study).
 
-#include "canvas.h"
+#include "common/canvas.h"
 
 #include <optional>
 #include <stdexcept>

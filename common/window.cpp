@@ -1,4 +1,4 @@
-#include "window.h"
+#include "common/window.h"
 
 #include <SDL.h>
 #include <SDL_ttf.h>

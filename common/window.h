@@ -2,7 +2,7 @@
 // An SDL2 window that shows a canvas at its top-left, exactly Cw x Ch pixels,
 // and a status strip of text lines below it (SDL2_ttf, a DejaVu font).
 
-#include "canvas.h"
+#include "common/canvas.h"
 
 #include <memory>
 #include <stdexcept>

@@ -1,9 +1,9 @@
 // docs/accuracy.md, written by bench/accuracy_study: every pixel count it prints
 // must be what the code renders now (its timings are not checked).
 
-#include "program/scene_file.h"
-#include "variants/exact_render.h"
-#include "variants/variant.h"
+#include "chapter02_basic/exact/render_exact.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/variant.h"
 
 #include <doctest/doctest.h>
 

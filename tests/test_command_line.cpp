@@ -1,12 +1,12 @@
 // The program in-process: usage errors, scene errors and write failures give
 // their message and status and leave no file; a scene file renders as it parses.
 
-#include "image_file.h"
-#include "program/app.h"
-#include "program/scene_file.h"
-#include "render.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/render.h"
+#include "common/image_file.h"
 
-#include "fresh_folder.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 
@@ -34,7 +34,7 @@ struct Run {
 Run RunWith(const std::vector<std::string>& args) {
     std::ostringstream out, err;
     Run run{0, "", "", false, std::nullopt};
-    run.status = RunChapter02(args, out, err, [&](const Scene& scene, const Options& options) {
+    run.status = RunCommandLine(args, out, err, [&](const Scene& scene, const Options& options) {
         run.window_shown = true;
         Canvas canvas(options.Cw, options.Ch);
         RenderVariant(options.variant, scene, canvas);
@@ -448,7 +448,7 @@ TEST_CASE("command line: text that cannot be written exits 1") {
          {std::vector<std::string>{"--help"}, std::vector<std::string>{"--probe", "0,0"}}) {
         out.clear();
         std::ostringstream err;
-        const int status = RunChapter02(args, out, err, [](auto&&...) { return 0; });
+        const int status = RunCommandLine(args, out, err, [](auto&&...) { return 0; });
         CHECK(status == 1);
         CHECK(err.str() == "chapter02_basic: error: cannot write to standard output\n");
     }

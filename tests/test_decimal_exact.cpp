@@ -3,14 +3,14 @@
 // takes each number's literal text to an integer over a power of ten and makes Listing 2-4's
 // decisions in GMP integers, with no filter and no rationals.
 
-#include "fresh_folder.h"
-#include "image_file.h"
-#include "program/app.h"
-#include "program/scene_file.h"
-#include "variants/decimal.h"
-#include "variants/exact_rational.h"
-#include "variants/exact_render.h"
-#include "variants/variant.h"
+#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/render_exact.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/image_file.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 
@@ -366,15 +366,16 @@ TEST_CASE("decimal exact: the command line renders and probes the scene as writt
     const std::string image = (dir / "exact.png").string();
     const auto no_window = [](const Scene&, const Options&) { return 1; };
     std::ostringstream out, err;
-    REQUIRE(RunChapter02({scene, "--size", "400x400", "--precision", "exact", "-o", image}, out,
-                         err, no_window) == 0);
+    REQUIRE(RunCommandLine({scene, "--size", "400x400", "--precision", "exact", "-o", image}, out,
+                           err, no_window) == 0);
     const IntegerScene s = ReadIntegers(scene);
     Canvas expected(400, 400);
     RenderExact(s.scene, expected, nullptr, {}, &s.decimals);
     CHECK(DifferingPixels(ReadPNG(image), expected) == 0);
     std::ostringstream probe;
-    REQUIRE(RunChapter02({scene, "--size", "400x400", "--precision", "exact", "--probe", "40,-200"},
-                         probe, err, no_window) == 0);
+    REQUIRE(
+        RunCommandLine({scene, "--size", "400x400", "--precision", "exact", "--probe", "40,-200"},
+                       probe, err, no_window) == 0);
     CHECK(probe.str().find("(3/10, -3/10, 9/10)") != std::string::npos);
     CHECK(probe.str().find("closest_sphere                      2") != std::string::npos);
 }

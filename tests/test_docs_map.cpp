@@ -3,7 +3,7 @@
 // listing has an entry with the book's form, code and a test; every cited test,
 // file and picture exists; and the probe output it quotes is what --probe prints.
 
-#include "program/app.h"
+#include "chapter02_basic/program/app.h"
 
 #include <doctest/doctest.h>
 
@@ -404,7 +404,7 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
         for (; k < doc->size() && (*doc)[k].rfind("```", 0) != 0; ++k)
             quoted_text += (*doc)[k] + "\n";
         std::ostringstream out, err;
-        const int status = cgfs::RunChapter02(
+        const int status = cgfs::RunCommandLine(
             args, out, err, [](const cgfs::Scene&, const cgfs::Options&) { return 99; });
         CHECK_MESSAGE(status == 0, command << ": " << err.str());
         const Lines printed = SplitLines(out.str());

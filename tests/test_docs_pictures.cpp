@@ -1,10 +1,10 @@
 // Every picture docs/pictures.txt lists is still what chapter02_basic renders
 // with its arguments (docs/make_pictures.sh makes them).
 
-#include "image_file.h"
-#include "program/app.h"
+#include "chapter02_basic/program/app.h"
+#include "common/image_file.h"
 
-#include "fresh_folder.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 
@@ -40,7 +40,8 @@ TEST_CASE("docs pictures: each is what its arguments render") {
         const std::string rendered = (dir / "rendered.png").string();
         args.insert(args.end(), {"-o", rendered});
         std::ostringstream out, err;
-        REQUIRE(RunChapter02(args, out, err, [](const Scene&, const Options&) { return 1; }) == 0);
+        REQUIRE(RunCommandLine(args, out, err, [](const Scene&, const Options&) { return 1; }) ==
+                0);
         const Canvas want = ReadPNG(rendered);
         const Canvas shown = ReadPNG(CGFS_SOURCE_DIR "/docs/images/" + file);
         REQUIRE(shown.Cw() == want.Cw());

@@ -2,10 +2,10 @@
 // https://gabrielgambetta.com/computer-graphics-from-scratch/02-basic-raytracing.html; the book
 // numbers none, so E1..E13 are this repository's labels for them, in the chapter's order.
 
-#include "canvas_to_viewport.h"
-#include "intersect_ray_sphere.h"
-#include "ray.h"
-#include "variants/quadratic_coefficients.h"
+#include "chapter02_basic/arithmetic/quadratic_coefficients.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/ray.h"
 
 #include <doctest/doctest.h>
 

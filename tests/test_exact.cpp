@@ -1,15 +1,15 @@
 // The exact image (docs/exact.md): hard cases with known answers, the filter
 // against the unfiltered GMP path on whole images, and how often the filter decides.
 
-#include "image_file.h"
-#include "program/scene_file.h"
-#include "render.h"
-#include "variants/double_double.h"
-#include "variants/exact_double_double.h"
-#include "variants/exact_filter.h"
-#include "variants/exact_rational.h"
-#include "variants/exact_render.h"
-#include "variants/exact_staged.h"
+#include "chapter02_basic/exact/double_double.h"
+#include "chapter02_basic/exact/double_double_stage.h"
+#include "chapter02_basic/exact/filter.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/render_exact.h"
+#include "chapter02_basic/exact/staged_trace.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/render.h"
+#include "common/image_file.h"
 
 #include <doctest/doctest.h>
 

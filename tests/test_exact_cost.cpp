@@ -2,16 +2,16 @@
 // cancels (RoundToLongDouble's bounded search), in every variant at the ends of its range,
 // and the staged decision on scenes that defeat the double filter (tests/scenes/).
 
-#include "fresh_folder.h"
-#include "intersect_ray_sphere.h"
-#include "program/app.h"
-#include "program/scene_file.h"
-#include "variants/exact_rational.h"
-#include "variants/exact_render.h"
-#include "variants/exact_staged.h"
-#include "variants/intersect_ray_sphere_stable.h"
-#include "variants/probe.h"
-#include "variants/variant.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/render_exact.h"
+#include "chapter02_basic/exact/staged_trace.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/probe.h"
+#include "chapter02_basic/variants/variant.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 
@@ -155,7 +155,7 @@ Run Probe(const std::string& file, const Variant& variant) {
     if (variant.precision != Precision::exact)
         args.insert(args.end(), {"--quadratic", Name(variant.quadratic)});
     std::ostringstream out, err;
-    const int status = RunChapter02(args, out, err, NoWindow);
+    const int status = RunCommandLine(args, out, err, NoWindow);
     return {status, out.str(), err.str()};
 }
 

@@ -2,12 +2,12 @@
 // extreme and adversarial scene at several sizes, and on scenes made to defeat the
 // footprints; and the footprints themselves against the pixels each sphere truly covers.
 
-#include "variants/exact_lanes.h"
-#include "variants/exact_rational.h"
-#include "variants/exact_render.h"
-#include "variants/footprint.h"
+#include "chapter02_basic/exact/fast/footprint.h"
+#include "chapter02_basic/exact/fast/lanes.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/exact/rational.h"
 
-#include "written_scene.h"
+#include "tests/written_scene.h"
 
 #include <doctest/doctest.h>
 

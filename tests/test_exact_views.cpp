@@ -2,12 +2,12 @@
 // in floating point, against the same views with every decision made in rationals
 // (docs/views.md): the same pixels and the same t_near and t_far on every scene.
 
-#include "variants/exact_depth.h"
-#include "variants/exact_filter.h"
-#include "variants/exact_rational.h"
-#include "variants/views.h"
+#include "chapter02_basic/exact/depth.h"
+#include "chapter02_basic/exact/filter.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/variants/views.h"
 
-#include "written_scene.h"
+#include "tests/written_scene.h"
 
 #include <doctest/doctest.h>
 

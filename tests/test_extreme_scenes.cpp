@@ -3,12 +3,12 @@
 // the exact facts each scene was built on (the counts are in docs/accuracy.md, the facts
 // in docs/precision.md).
 
-#include "canvas_to_viewport.h"
-#include "intersect_ray_sphere.h"
-#include "program/scene_file.h"
-#include "variants/exact_render.h"
-#include "variants/intersect_ray_sphere_stable.h"
-#include "variants/variant.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/exact/render_exact.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/variant.h"
 
 #include <doctest/doctest.h>
 

@@ -1,7 +1,7 @@
 // The 600 x 600 render of the Figure 2-10 scene is Figure 2-11, pixel for pixel.
 
-#include "image_file.h"
-#include "render.h"
+#include "chapter02_basic/render.h"
+#include "common/image_file.h"
 
 #include <doctest/doctest.h>
 

@@ -1,8 +1,8 @@
 // PNG and PPM files: the bytes written, the round trip, and failures that leave nothing.
 
-#include "image_file.h"
+#include "common/image_file.h"
 
-#include "fresh_folder.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 

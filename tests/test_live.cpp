@@ -1,9 +1,9 @@
 // The window's live controls: what P and F switch to, and what the title says.
 
-#include "program/live.h"
-#include "variants/probe.h"
+#include "chapter02_basic/program/live.h"
+#include "chapter02_basic/variants/probe.h"
 
-#include "fresh_folder.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 

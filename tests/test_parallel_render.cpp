@@ -1,16 +1,16 @@
 // --threads: the parallel path runs Listing 2-2 itself over bands of columns, and its
 // image is Render's, bit for bit, for every thread count; progress and cancel.
 
-#include "program/app.h"
-#include "program/progress.h"
-#include "program/scene_file.h"
-#include "render.h"
-#include "variants/parallel_render.h"
-#include "variants/shares.h"
-#include "variants/variant.h"
-#include "variants/views.h"
+#include "chapter02_basic/parallel/render_parallel.h"
+#include "chapter02_basic/parallel/work_shares.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/progress.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/render.h"
+#include "chapter02_basic/variants/variant.h"
+#include "chapter02_basic/variants/views.h"
 
-#include "fresh_folder.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 
@@ -148,7 +148,7 @@ TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") 
 
 TEST_CASE("parallel render: each worker keeps to its own run, then helps from the back") {
     // 10 indices, 3 workers: shares [0, 3), [3, 6), [6, 10).
-    Shares shares(10, 3);
+    WorkShares shares(10, 3);
     CHECK(shares.Next(1) == 3);
     std::vector<int> first;
     for (int i = shares.Next(0); i >= 0; i = shares.Next(0))
@@ -158,11 +158,11 @@ TEST_CASE("parallel render: each worker keeps to its own run, then helps from th
     CHECK(shares.Next(1) == -1);
     CHECK(shares.Next(2) == -1);
     // More workers than indices (only workers 3 and 6 own one), and no index at all.
-    Shares few(2, 7);
+    WorkShares few(2, 7);
     CHECK(few.Next(0) == 0);
     CHECK(few.Next(6) == 1);
     CHECK(few.Next(3) == -1);
-    CHECK(Shares(0, 2).Next(1) == -1);
+    CHECK(WorkShares(0, 2).Next(1) == -1);
     // On threads: every index exactly once, whatever the count and the workers.
     std::mt19937 random(11);
     for (int run = 0; run < 200; ++run) {
@@ -270,8 +270,8 @@ TEST_CASE("command line: --threads N writes the same file for every N") {
     for (const char* n : {"1", "2", "3", "7", "256"}) {
         const std::string out = (dir / (std::string(n) + ".ppm")).string();
         std::ostringstream o, e;
-        REQUIRE(RunChapter02({"--size", "33x21", "--threads", n, "-o", out}, o, e,
-                             [](const Scene&, const Options&) { return 1; }) == 0);
+        REQUIRE(RunCommandLine({"--size", "33x21", "--threads", n, "-o", out}, o, e,
+                               [](const Scene&, const Options&) { return 1; }) == 0);
         if (first.empty())
             first = Slurp(out);
         CHECK(Slurp(out) == first);

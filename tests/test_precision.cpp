@@ -1,14 +1,14 @@
 // --precision: book in double is the demo's arithmetic bit for bit, no FMA,
 // each precision's stated range (docs/precision.md) and RenderVariant.
 
-#include "canvas_to_viewport.h"
-#include "image_file.h"
-#include "intersect_ray_sphere.h"
-#include "program/app.h"
-#include "render.h"
-#include "variants/intersect_ray_sphere_stable.h"
-#include "variants/quadratic_coefficients.h"
-#include "variants/variant.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/arithmetic/quadratic_coefficients.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/render.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/image_file.h"
 
 #include <doctest/doctest.h>
 #include <gmpxx.h>
@@ -372,7 +372,7 @@ TEST_CASE("--precision float: a scene outside its range exits 2, names the value
                             "sphere { center = (0, 0, 3) radius = 1e-25 color = (255, 0, 0) }\n";
     auto run = [&](std::vector<std::string> args, std::string& err) {
         std::ostringstream o, e;
-        const int status = RunChapter02(args, o, e, [](const auto&...) { return 0; });
+        const int status = RunCommandLine(args, o, e, [](const auto&...) { return 0; });
         err = e.str();
         return status;
     };

@@ -1,11 +1,11 @@
 // --probe X,Y: its numbers for known pixels, its option forms, its choices against the listings'.
 
-#include "program/app.h"
-#include "program/scene_file.h"
-#include "trace_ray.h"
-#include "variants/exact_render.h"
-#include "variants/intersect_ray_sphere_stable.h"
-#include "variants/probe.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/exact/render_exact.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/trace_ray.h"
+#include "chapter02_basic/variants/probe.h"
 
 #include <doctest/doctest.h>
 
@@ -72,7 +72,7 @@ struct Run {
 
 Run RunWith(const std::vector<std::string>& args) {
     std::ostringstream out, err;
-    const int status = RunChapter02(args, out, err, NoWindow);
+    const int status = RunCommandLine(args, out, err, NoWindow);
     return {status, out.str(), err.str()};
 }
 
@@ -203,11 +203,12 @@ TEST_CASE("probe: odd canvas sizes and pixels off the canvas") {
         CHECK(v["V_x = C_x * V_w / C_w"] == "0.40000000000000002"); // 2/5 to nearest
         CHECK(v["V_y = C_y * V_h / C_h"] == "-0.33333333333333331");
     }
-    SUBCASE("off the canvas: UsageError naming the ranges, nothing printed") {
+    SUBCASE("off the canvas: PixelOffCanvas naming the ranges, nothing printed") {
         for (auto [x, y] : std::vector<std::pair<int, int>>{{3, 0}, {-3, 0}, {0, 2}, {0, -2}}) {
             std::ostringstream out;
-            CHECK_THROWS_AS(PrintProbe(out, Figure2_10Scene(), 5, 3, x, y, kDouble), UsageError);
-            CHECK_THROWS_AS(Probe(Figure2_10Scene(), 5, 3, x, y, kDouble), UsageError);
+            CHECK_THROWS_AS(PrintProbe(out, Figure2_10Scene(), 5, 3, x, y, kDouble),
+                            PixelOffCanvas);
+            CHECK_THROWS_AS(Probe(Figure2_10Scene(), 5, 3, x, y, kDouble), PixelOffCanvas);
             CHECK(out.str().empty());
         }
         std::ostringstream out;
@@ -357,8 +358,8 @@ TEST_CASE("probe: --precision exact, rationals and exact decisions") {
     }
     SUBCASE("off the canvas") {
         std::ostringstream out;
-        CHECK_THROWS_AS(PrintProbe(out, scene, 5, 3, 0, 2, exact), UsageError);
-        CHECK_THROWS_AS(Probe(scene, 5, 3, 0, 2, exact), UsageError);
+        CHECK_THROWS_AS(PrintProbe(out, scene, 5, 3, 0, 2, exact), PixelOffCanvas);
+        CHECK_THROWS_AS(Probe(scene, 5, 3, 0, 2, exact), PixelOffCanvas);
         CHECK(out.str().empty());
     }
     SUBCASE("its decisions make RenderExact's image, pixel for pixel") {

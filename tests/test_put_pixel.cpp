@@ -1,8 +1,8 @@
 // PutPixel and the canvas-to-screen mapping (docs/chapter02.md, "Canvas to screen").
 
-#include "canvas.h"
-#include "canvas_to_viewport.h"
-#include "render.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/render.h"
+#include "common/canvas.h"
 
 #include <doctest/doctest.h>
 

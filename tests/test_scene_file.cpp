@@ -1,10 +1,10 @@
 // Scene files (docs/scenes.md): what parses, and the exact message for every bad input.
 
-#include "image_file.h"
-#include "program/scene_file.h"
-#include "render.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/render.h"
+#include "common/image_file.h"
 
-#include "fresh_folder.h"
+#include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
 

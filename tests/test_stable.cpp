@@ -2,10 +2,10 @@
 // docs/precision.md predicts them, tangent rays, and a seeded property test over each
 // precision's stated range.
 
-#include "canvas_to_viewport.h"
-#include "intersect_ray_sphere.h"
-#include "variants/intersect_ray_sphere_stable.h"
-#include "variants/variant.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/variants/variant.h"
 
 #include <doctest/doctest.h>
 #include <gmpxx.h>

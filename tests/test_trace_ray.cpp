@@ -1,6 +1,6 @@
 // Listing 2-4 and Table 2-1.
 
-#include "trace_ray.h"
+#include "chapter02_basic/trace_ray.h"
 
 #include <doctest/doctest.h>
 

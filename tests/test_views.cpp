@@ -1,10 +1,10 @@
 // --view: each view's pixels against values computed apart, at known pixels.
 
-#include "intersect_ray_sphere.h"
-#include "program/scene_file.h"
-#include "variants/intersect_ray_sphere_stable.h"
-#include "variants/probe.h"
-#include "variants/views.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/probe.h"
+#include "chapter02_basic/variants/views.h"
 
 #include <doctest/doctest.h>
 

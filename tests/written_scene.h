@@ -2,7 +2,7 @@
 // A scene with its numbers as written, which the exact image takes: parsed from text or
 // loaded from a file; and the scene files of a folder, in name order, and of the chapter.
 
-#include "program/scene_file.h"
+#include "chapter02_basic/program/scene_file.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,11 +1,11 @@
-#include "app.h"
+#include "chapter02_basic/program/app.h"
 
-#include "image_file.h"
-#include "printable.h"
-#include "progress.h"
-#include "scene_file.h"
-#include "variants/probe.h"
-#include "variants/variant.h"
+#include "chapter02_basic/program/progress.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/probe.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/image_file.h"
+#include "common/printable.h"
 
 #include <chrono>
 #include <iostream>
@@ -97,8 +97,8 @@ double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas) {
         .count();
 }
 
-int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
-                 const ShowWindowFn& show_window) {
+int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                   const ShowWindowFn& show_window) {
     Options options;
     try {
         options = ParseCommandLine(args);
@@ -137,7 +137,7 @@ int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::o
         try {
             PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
                        options.probe->second, options.variant, written);
-        } catch (const UsageError& e) { // off the canvas
+        } catch (const PixelOffCanvas& e) {
             err << "chapter02_basic: error: " << e.what() << "\n";
             return 2;
         }

@@ -1,10 +1,10 @@
 #pragma once
 // The whole program but the window: options, scene, render, image file.
 
-#include "canvas.h"
-#include "command_line.h"
-#include "scene.h"
-#include "variants/variant.h"
+#include "chapter02_basic/program/command_line.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/canvas.h"
 
 #include <functional>
 #include <iosfwd>
@@ -24,7 +24,7 @@ double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas);
 std::string OutOfMemoryMessage(int Cw, int Ch);
 
 // Exit status: 0 success, 1 a failure to write or display, 2 bad input.
-int RunChapter02(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
-                 const ShowWindowFn& show_window);
+int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                   const ShowWindowFn& show_window);
 
 } // namespace cgfs

@@ -1,7 +1,7 @@
-#include "command_line.h"
+#include "chapter02_basic/program/command_line.h"
 
-#include "image_file.h"
-#include "printable.h"
+#include "common/image_file.h"
+#include "common/printable.h"
 
 #include <algorithm>
 #include <map>

@@ -1,8 +1,8 @@
 #pragma once
 // The options of chapter02_basic; see Usage() or --help.
 
-#include "variants/variant.h"
-#include "variants/views.h"
+#include "chapter02_basic/variants/variant.h"
+#include "chapter02_basic/variants/views.h"
 
 #include <optional>
 #include <stdexcept>

@@ -1,11 +1,11 @@
 // The program around the listings: signals, then the command line, which
 // writes the image file or opens the window (window_loop.cpp).
 
-#include "program/entry.h"
+#include "chapter02_basic/program/entry.h"
 
-#include "image_file.h"
-#include "program/app.h"
-#include "program/window_loop.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/window_loop.h"
+#include "common/image_file.h"
 
 #include <csignal>
 #include <filesystem>
@@ -38,10 +38,10 @@ void InstallSignalHandlers() {
 
 int cgfs::Chapter02Main(int argc, char** argv) {
     InstallSignalHandlers();
-    // Whatever RunChapter02 does not report itself is still one line and exit 1, never an abort.
+    // Whatever RunCommandLine does not report itself is still one line and exit 1, never an abort.
     try {
-        return RunChapter02(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr,
-                            ShowWindow);
+        return RunCommandLine(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr,
+                              ShowWindow);
     } catch (const std::bad_alloc&) {
         std::cerr << "chapter02_basic: error: out of memory\n";
     } catch (const std::exception& e) {

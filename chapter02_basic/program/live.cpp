@@ -1,4 +1,4 @@
-#include "live.h"
+#include "chapter02_basic/program/live.h"
 
 #include <algorithm>
 #include <cctype>

@@ -3,9 +3,9 @@
 // which variant a key switches to, the title, the strip's lines, and the
 // watch on the scene file.
 
-#include "scene.h"
-#include "variants/variant.h"
-#include "variants/views.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/variants/variant.h"
+#include "chapter02_basic/variants/views.h"
 
 #include <chrono>
 #include <optional>

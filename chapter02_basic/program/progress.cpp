@@ -1,4 +1,4 @@
-#include "progress.h"
+#include "chapter02_basic/program/progress.h"
 
 #include <cstdio>
 #include <ostream>

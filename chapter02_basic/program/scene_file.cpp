@@ -2,9 +2,9 @@
 // (docs/scenes.md). The grammar nests only sphere blocks one level deep, so
 // the call depth is fixed whatever the input.
 
-#include "scene_file.h"
+#include "chapter02_basic/program/scene_file.h"
 
-#include "printable.h"
+#include "common/printable.h"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
 #pragma once
 // Scene files in the chapter's pseudoscene notation (docs/scenes.md).
 
-#include "scene.h"
-#include "variants/decimal.h"
+#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/scene.h"
 
 #include <array>
 #include <cstddef>

@@ -1,13 +1,13 @@
-#include "window_loop.h"
+#include "chapter02_basic/program/window_loop.h"
 
-#include "image_file.h"
-#include "printable.h"
-#include "program/app.h"
-#include "program/live.h"
-#include "program/scene_file.h"
-#include "variants/probe.h"
-#include "variants/views.h"
-#include "window.h"
+#include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/live.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/probe.h"
+#include "chapter02_basic/variants/views.h"
+#include "common/image_file.h"
+#include "common/printable.h"
+#include "common/window.h"
 
 #include <atomic>
 #include <chrono>
@@ -47,7 +47,7 @@ class WindowLoop {
         if (options.scene_path) {
             watch_.emplace(*options.scene_path);
             // The decimals as written, for --precision exact, read with the scene they belong
-            // to; should the file have just turned bad, the scene RunChapter02 read stays.
+            // to; should the file have just turned bad, the scene RunCommandLine read stays.
             try {
                 ScenePlaces places;
                 Scene read = LoadSceneFile(*options.scene_path, &places);

@@ -2,8 +2,8 @@
 // The window: the scene's current view at the top-left, the strip below, keys
 // and mouse, and the scene file reloaded as it is edited.
 
-#include "program/command_line.h"
-#include "scene.h"
+#include "chapter02_basic/program/command_line.h"
+#include "chapter02_basic/scene.h"
 
 namespace cgfs {
 

@@ -1,7 +1,7 @@
-#include "probe.h"
+#include "chapter02_basic/variants/probe.h"
 
-#include "exact_rational.h"
-#include "exact_render.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/render_exact.h"
 
 #include <gmpxx.h>
 
@@ -267,10 +267,11 @@ void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
         return;
     const int x_begin = -(Cw / 2), x_end = Cw - Cw / 2; // for the message
     const int y_begin = -(Ch / 2), y_end = Ch - Ch / 2;
-    throw UsageError("--probe " + std::to_string(x) + "," + std::to_string(y) + ": not on the " +
-                     std::to_string(Cw) + "x" + std::to_string(Ch) + " canvas, where C_x runs " +
-                     std::to_string(x_begin) + ".." + std::to_string(x_end - 1) + " and C_y " +
-                     std::to_string(y_begin) + ".." + std::to_string(y_end - 1));
+    throw PixelOffCanvas("--probe " + std::to_string(x) + "," + std::to_string(y) +
+                         ": not on the " + std::to_string(Cw) + "x" + std::to_string(Ch) +
+                         " canvas, where C_x runs " + std::to_string(x_begin) + ".." +
+                         std::to_string(x_end - 1) + " and C_y " + std::to_string(y_begin) + ".." +
+                         std::to_string(y_end - 1));
 }
 
 ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,

@@ -2,16 +2,16 @@
 // --probe X,Y: every value the chapter computes for one canvas pixel, and the
 // few the window's title shows for the pixel under the mouse.
 
-#include "canvas.h"
-#include "canvas_to_viewport.h"
-#include "decimal.h"
-#include "program/command_line.h"
-#include "quadratic_coefficients.h"
-#include "scene.h"
-#include "variant.h"
+#include "chapter02_basic/arithmetic/quadratic_coefficients.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/canvas.h"
 
 #include <iosfwd>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -55,7 +55,12 @@ T DiscriminantOf(const RaySphereQuadratic<T>& q, Vec3<T> D, const Sphere& sphere
         return BookDiscriminant(q, D, sphere);
 }
 
-// Throws UsageError (exit 2 on the command line) unless OnCanvas(Cw, Ch, x, y).
+// A probed pixel that is not on the canvas; what() names the canvas's ranges.
+struct PixelOffCanvas : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+// Throws PixelOffCanvas (exit 2 on the command line) unless OnCanvas(Cw, Ch, x, y).
 void CheckProbeCoordinates(int Cw, int Ch, int x, int y);
 
 // Listing 2-2's body for one pixel with one formula's IntersectRaySphere and discriminant,
@@ -109,7 +114,7 @@ struct ProbeResult {
     Color color;
 };
 
-// The variant's choice for canvas pixel (x, y); throws UsageError off the canvas. exact
+// The variant's choice for canvas pixel (x, y); throws PixelOffCanvas off the canvas. exact
 // takes the scene as `decimals` write it, as RenderVariant does.
 ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
                   const SceneDecimals* decimals = nullptr);
@@ -120,7 +125,7 @@ std::string ProbeSummary(const ProbeResult& result, const Variant& variant);
 
 // Prints the probe of canvas pixel (x, y) (the book's centered coordinates)
 // of a Cw x Ch canvas, computed with the variant's arithmetic; one named value
-// a line. Throws UsageError, before printing anything, when (x, y) is off the canvas.
+// a line. Throws PixelOffCanvas, before printing anything, when (x, y) is off the canvas.
 // exact takes the scene as `decimals` write it, as RenderVariant does.
 void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
                 const Variant& variant, const SceneDecimals* decimals = nullptr);

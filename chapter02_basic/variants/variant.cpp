@@ -1,8 +1,8 @@
-#include "variant.h"
+#include "chapter02_basic/variants/variant.h"
 
-#include "exact_render.h"
-#include "parallel_render.h"
-#include "render.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/parallel/render_parallel.h"
+#include "chapter02_basic/render.h"
 
 #include <algorithm>
 #include <charconv>

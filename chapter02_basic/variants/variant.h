@@ -2,12 +2,12 @@
 // The variants of the chapter's arithmetic: the scalar type of CanvasToViewport
 // through TraceRay, and the formula for the roots (docs/precision.md).
 
-#include "canvas.h"
-#include "decimal.h"
-#include "intersect_ray_sphere_stable.h"
-#include "render_control.h"
-#include "scene.h"
-#include "trace_ray.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/parallel/render_control.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/trace_ray.h"
+#include "common/canvas.h"
 
 #include <cmath>
 #include <optional>
@@ -36,7 +36,8 @@ std::optional<Quadratic> ParseQuadratic(const std::string& text);
 
 // The one place that lists the formulas: f.template operator()<T, Formula>() for the
 // variant's scalar type and quadratic (BookQuadratic in trace_ray.h, StableQuadratic in
-// intersect_ray_sphere_stable.h). exact has neither; its renders and probe go their own way.
+// arithmetic/intersect_ray_sphere_stable.h). exact has neither; its renders and probe go their own
+// way.
 template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) {
     const auto with = [&]<typename T>() -> decltype(auto) {
         if (variant.quadratic == Quadratic::stable)

@@ -1,4 +1,4 @@
-#include "variant.h"
+#include "chapter02_basic/variants/variant.h"
 
 namespace cgfs {
 

@@ -1,16 +1,16 @@
-#include "views.h"
+#include "chapter02_basic/variants/views.h"
 
-#include "canvas_to_viewport.h"
-#include "exact_depth.h"
-#include "exact_filter.h"
-#include "exact_rational.h"
-#include "exact_render.h"
-#include "intersect_ray_sphere.h"
-#include "intersect_ray_sphere_stable.h"
-#include "parallel_render.h"
-#include "probe.h"
-#include "quadratic_coefficients.h"
-#include "trace_ray.h"
+#include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/arithmetic/quadratic_coefficients.h"
+#include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/exact/depth.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/exact/filter.h"
+#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/intersect_ray_sphere.h"
+#include "chapter02_basic/parallel/render_parallel.h"
+#include "chapter02_basic/trace_ray.h"
+#include "chapter02_basic/variants/probe.h"
 
 #include <gmpxx.h>
 
@@ -149,8 +149,8 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
 
 // Listings 2-3 to 2-5 in T with one formula (its IntersectRaySphere and discriminant).
 template <typename T, typename Formula>
-void RenderFloatView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                     const RenderControl& control) {
+void RenderRoundedView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
+                       const RenderControl& control) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const T inf = std::numeric_limits<T>::infinity();
     const Vec3<T> O(0, 0, 0);
@@ -439,7 +439,7 @@ void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& c
     if (variant.precision == Precision::exact)
         return RenderExactView(view, scene, canvas, stats, control, decimals, true);
     WithFormula(variant, [&]<typename T, typename Formula>() {
-        RenderFloatView<T, Formula>(view, scene, canvas, stats, control);
+        RenderRoundedView<T, Formula>(view, scene, canvas, stats, control);
     });
 }
 

@@ -2,9 +2,9 @@
 // --view: one picture per quantity of the chapter, computed by the listings in
 // the variant's arithmetic (docs/views.md has each legend and picture).
 
-#include "canvas.h"
-#include "scene.h"
-#include "variant.h"
+#include "chapter02_basic/scene.h"
+#include "chapter02_basic/variants/variant.h"
+#include "common/canvas.h"
 
 #include <optional>
 #include <string>

@@ -5,11 +5,11 @@
 // exact image must equal the reference one, at 8 x 8 and at 13 x 9, and the exact
 // views theirs made in rationals alone, at 7 x 5.
 
-#include "program/scene_file.h"
-#include "variants/exact_render.h"
-#include "variants/probe.h"
-#include "variants/variant.h"
-#include "variants/views.h"
+#include "chapter02_basic/exact/fast/render_exact_fast.h"
+#include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/variants/probe.h"
+#include "chapter02_basic/variants/variant.h"
+#include "chapter02_basic/variants/views.h"
 
 #include <cstddef>
 #include <cstdint>

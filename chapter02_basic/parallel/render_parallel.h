@@ -1,0 +1,38 @@
+#pragma once
+// Renders on several threads: Listing 2-2 over bands of the canvas's columns, and
+// the scheduler that the exact image and the views share.
+
+#include "chapter02_basic/parallel/render_control.h"
+#include "chapter02_basic/render.h"
+#include "common/canvas.h"
+
+#include <functional>
+
+namespace cgfs {
+
+// Calls task(worker, i) once for every i in [0, count) on control.threads workers (worker is
+// 0..threads-1), each taking the indices of its own contiguous share in order and then helping
+// the others from the far end of theirs; on this thread alone, as worker 0, when there is one
+// thread or one index, and no progress to report. Reports progress and honors cancel between tasks.
+// An exception in a worker, or a thread that cannot start (as std::bad_alloc), is rethrown here.
+void ForEachIndex(int count, const RenderControl& control,
+                  const std::function<void(int worker, int i)>& task);
+
+// ForEachIndex over bands of adjacent x of Listing 2-2's outer loop, left to right.
+void ForEachColumnBand(int Cw, const RenderControl& control,
+                       const std::function<void(int worker, Columns band)>& band);
+
+// ForEachColumnBand, one x at a time.
+void ForEachColumn(int Cw, const RenderControl& control,
+                   const std::function<void(int worker, int x)>& column);
+
+// Listing 2-2 itself (render.h) on control's threads: each band of adjacent columns is one
+// call of Render that paints only that band, so the image is Render's for every thread count.
+template <typename T = double, typename Formula = BookQuadratic>
+void RenderParallel(const Scene& scene, Canvas& canvas, const RenderControl& control) {
+    ForEachColumnBand(canvas.Cw(), control, [&scene, &canvas](int, Columns band) {
+        Render<T, Formula>(scene, canvas, band);
+    });
+}
+
+} // namespace cgfs

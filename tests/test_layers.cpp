@@ -1,0 +1,93 @@
+// The folders are layers: a file includes only its own folder's files and those of the
+// folders below it, each by its path from the repository's root.
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bottom to top; the order the folders' CMake libraries link in. A folder's subfolders
+// are layers of their own when listed (exact/fast sits on exact).
+const std::vector<std::string> kLayers = {
+    "common",
+    "chapter02_basic",
+    "chapter02_basic/arithmetic",
+    "chapter02_basic/parallel",
+    "chapter02_basic/exact",
+    "chapter02_basic/exact/fast",
+    "chapter02_basic/variants",
+    "chapter02_basic/program",
+    "chapter02_basic/main.cpp", // the binary: main() calls the program
+};
+
+// The layer of a file: the longest listed folder that holds it (or the file itself), or -1.
+int LayerOf(const std::string& path) {
+    int layer = -1;
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < kLayers.size(); ++i) {
+        const std::string folder = kLayers[i] + "/";
+        if ((path == kLayers[i] || path.compare(0, folder.size(), folder) == 0) &&
+            folder.size() > longest)
+            layer = static_cast<int>(i), longest = folder.size();
+    }
+    return layer;
+}
+
+struct Include {
+    std::string file, target;
+    int line;
+};
+
+std::vector<Include> ProjectIncludes() {
+    const fs::path root = CGFS_SOURCE_DIR;
+    const std::regex include_line(R"re(^\s*#\s*include\s*"([^"]+)")re");
+    std::vector<Include> includes;
+    for (const char* top : {"common", "chapter02_basic"})
+        for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+            const std::string ext = entry.path().extension().string();
+            if (ext != ".h" && ext != ".cpp")
+                continue;
+            std::ifstream in(entry.path());
+            std::string text;
+            for (int line = 1; std::getline(in, text); ++line)
+                if (std::smatch m; std::regex_search(text, m, include_line))
+                    includes.push_back(
+                        {fs::relative(entry.path(), root).generic_string(), m[1].str(), line});
+        }
+    return includes;
+}
+
+} // namespace
+
+TEST_CASE("layers: LayerOf places a file in its deepest listed folder") {
+    CHECK(LayerOf("common/canvas.h") == 0);
+    CHECK(LayerOf("chapter02_basic/render.h") == 1);
+    CHECK(LayerOf("chapter02_basic/exact/rational.h") == 4);
+    CHECK(LayerOf("chapter02_basic/exact/fast/lanes.h") == 5);
+    CHECK(LayerOf("chapter02_basic/program/app.h") == 7);
+    CHECK(LayerOf("chapter02_basic/main.cpp") == 8);
+    CHECK(LayerOf("tests/test_layers.cpp") == -1);
+}
+
+TEST_CASE("layers: every include is rooted, and none points up") {
+    const std::vector<Include> includes = ProjectIncludes();
+    CHECK(includes.size() > 100);
+    for (const Include& inc : includes) {
+        CAPTURE(inc.file);
+        CAPTURE(inc.line);
+        CAPTURE(inc.target);
+        // Rooted: the path from the repository's root, which names the file's folder.
+        CHECK(fs::exists(fs::path(CGFS_SOURCE_DIR) / inc.target));
+        const int from = LayerOf(inc.file), to = LayerOf(inc.target);
+        REQUIRE(from >= 0);
+        CHECK(to >= 0);
+        CHECK(to <= from);
+    }
+}
