@@ -11,7 +11,8 @@ namespace cgfs {
 // Listing 2-2: one ray from the camera through every canvas pixel. The loops run over
 // [-floor(C/2), ceil(C/2)), so odd sizes paint every pixel once. Every render of the
 // program runs these lines; on several threads, each thread paints its band of `columns`.
-// T: the scalar type; Formula: the quadratic's (docs/chapter02.md, "Departures").
+// T is the scalar type, Formula the quadratic's formula (docs/chapter02.md, "Departures
+// from the printed text").
 template <typename T = double, typename Formula = BookQuadratic>
 void Render(const Scene& scene, Canvas& canvas, Columns columns = {}) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();

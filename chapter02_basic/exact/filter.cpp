@@ -31,7 +31,7 @@ bool InRange(double v) {
 }
 
 // c, exact, is 0 or at least 2^-304 in magnitude, so that its double is normal and no
-// product with it underflows (docs/exact.md, "No underflow").
+// product with it underflows (docs/exact.md, "No underflow, in double").
 bool CInRange(const mpq_class& c) {
     return sgn(c) == 0 || abs(c) >= mpq_class(1, mpz_class(1) << 304);
 }

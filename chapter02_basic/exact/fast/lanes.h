@@ -1,6 +1,6 @@
 #pragma once
 // The exact image's one-pass filter (ExactFilter::Trace) on eight pixels of a row at once:
-// the same formulas and bounds, each operation on eight lanes (docs/performance.md, "SIMD").
+// the same formulas and bounds, each operation on eight lanes (docs/fast_exact.md, "Lanes").
 
 #include "chapter02_basic/exact/filter.h"
 #include "chapter02_basic/parallel/cache_aligned.h"
