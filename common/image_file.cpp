@@ -113,6 +113,8 @@ void EncodePNG(const Canvas& canvas, const Sink& sink) {
 }
 
 void Encode(ImageFormat format, const Canvas& canvas, const Sink& sink) {
+    if (format == ImageFormat::svg)
+        throw std::logic_error("a canvas is encoded as PNG or PPM, not SVG");
     if (format == ImageFormat::ppm)
         EncodePPM(canvas, sink);
     else
@@ -185,13 +187,15 @@ std::optional<ImageFormat> ImageFormatOf(const std::string& path) {
         return ImageFormat::png;
     if (endsWith(".ppm"))
         return ImageFormat::ppm;
+    if (endsWith(".svg"))
+        return ImageFormat::svg;
     return std::nullopt;
 }
 
 ImageFileWriter::ImageFileWriter(const std::string& path) : path_(PrintableName(path)) {
     const std::optional<ImageFormat> format = ImageFormatOf(path);
     if (!format)
-        throw ImageFileError(path_ + ": the extension must be .png or .ppm");
+        throw ImageFileError(path_ + ": the extension must be .png, .ppm or .svg");
     format_ = *format;
     target_ = FinalTarget(path, path_);
     // A new file gets the permissions the umask allows; a replaced one keeps its own.
@@ -236,7 +240,17 @@ void ImageFileWriter::Discard() noexcept {
     }
 }
 
+void ImageFileWriter::WriteText(const std::string& text) {
+    if (format_ != ImageFormat::svg)
+        throw std::logic_error(path_ + ": text is written only to an .svg");
+    WriteAll(fd_, reinterpret_cast<const unsigned char*>(text.data()), text.size(), path_);
+    if (::fsync(fd_) != 0)
+        throw ImageFileError(path_ + ": " + Reason(errno));
+}
+
 void ImageFileWriter::Write(const Canvas& canvas) {
+    if (format_ == ImageFormat::svg)
+        throw std::logic_error(path_ + ": a canvas is written as .png or .ppm");
     // Rows gather in a buffer of about a megabyte before each write.
     std::string buffer;
     buffer.reserve(1 << 20);
@@ -272,6 +286,12 @@ void ImageFileWriter::Commit() {
 void WriteImage(const std::string& path, const Canvas& canvas) {
     ImageFileWriter writer(path);
     writer.Write(canvas);
+    writer.Commit();
+}
+
+void WriteVectorImage(const std::string& path, const std::string& svg) {
+    ImageFileWriter writer(path);
+    writer.WriteText(svg);
     writer.Commit();
 }
 

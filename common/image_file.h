@@ -10,9 +10,9 @@
 
 namespace cgfs {
 
-enum class ImageFormat { png, ppm };
+enum class ImageFormat { png, ppm, svg };
 
-// By extension, case-insensitively: .png or .ppm; nothing for anything else.
+// By extension, case-insensitively: .png, .ppm or .svg; nothing for anything else.
 std::optional<ImageFormat> ImageFormatOf(const std::string& path);
 
 // A failure to write or read: what() holds the path and the system's reason.
@@ -33,7 +33,8 @@ class ImageFileWriter {
     ImageFileWriter(const ImageFileWriter&) = delete;
     ImageFileWriter& operator=(const ImageFileWriter&) = delete;
 
-    void Write(const Canvas& canvas);
+    void Write(const Canvas& canvas);        // a .png or .ppm
+    void WriteText(const std::string& text); // a .svg
     void Commit();
 
   private:
@@ -46,6 +47,7 @@ class ImageFileWriter {
 
 // ImageFileWriter's three steps at once.
 void WriteImage(const std::string& path, const Canvas& canvas);
+void WriteVectorImage(const std::string& path, const std::string& svg);
 
 // Removes the temporary of the ImageFileWriter in flight, if any; safe to call
 // from a signal handler (it only calls unlink).

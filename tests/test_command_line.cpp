@@ -122,9 +122,11 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
         {{"--size", "1x99999999999", "-o", out},
          "--size '1x99999999999': each side must be 1..16384"},
         {{"-o", (dir / "out.jpg").string()},
-         "-o '" + (dir / "out.jpg").string() + "': the file must end in .png or .ppm"},
+         "-o '" + (dir / "out.jpg").string() +
+             "': the file must end in .png or .ppm (.svg for a --diagram)"},
         {{"-o", (dir / "out").string()},
-         "-o '" + (dir / "out").string() + "': the file must end in .png or .ppm"},
+         "-o '" + (dir / "out").string() +
+             "': the file must end in .png or .ppm (.svg for a --diagram)"},
         {{"-o"}, "option '-o' needs a value"},
         {{"--frobnicate", "-o", out}, "unknown option '--frobnicate'"},
         {{"-x", "-o", out}, "unknown option '-x'"},
@@ -138,7 +140,8 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
         {{"--probe", "1,y"}, "--probe '1,y': expected X,Y, canvas coordinates such as 0,-150"},
         {{"--probe=,2"}, "--probe ',2': expected X,Y, canvas coordinates such as 0,-150"},
         {{"a.scene", "b.scene", "-o", out}, "more than one scene file: 'a.scene' and 'b.scene'"},
-        {{"--output=", "--size", "8x8"}, "--output '': the file must end in .png or .ppm"},
+        {{"--output=", "--size", "8x8"},
+         "--output '': the file must end in .png or .ppm (.svg for a --diagram)"},
         {{"--size", "0000000x600", "-o", out}, "--size '0000000x600': each side must be 1..16384"},
         {{"--size", "8x8", "--size=9x9", "-o", out},
          "option --size given twice: --size '8x8' and --size '9x9'"},

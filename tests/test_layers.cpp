@@ -23,6 +23,7 @@ const std::vector<std::string> kLayers = {
     "chapter02_basic/exact",
     "chapter02_basic/exact/fast",
     "chapter02_basic/variants",
+    "chapter02_basic/diagrams",
     "chapter02_basic/program",
     "chapter02_basic/main.cpp", // the binary: main() calls the program
 };
@@ -71,8 +72,8 @@ TEST_CASE("layers: LayerOf places a file in its deepest listed folder") {
     CHECK(LayerOf("chapter02_basic/render.h") == 1);
     CHECK(LayerOf("chapter02_basic/exact/rational.h") == 4);
     CHECK(LayerOf("chapter02_basic/exact/fast/lanes.h") == 5);
-    CHECK(LayerOf("chapter02_basic/program/app.h") == 7);
-    CHECK(LayerOf("chapter02_basic/main.cpp") == 8);
+    CHECK(LayerOf("chapter02_basic/program/app.h") == 8);
+    CHECK(LayerOf("chapter02_basic/main.cpp") == 9);
     CHECK(LayerOf("tests/test_layers.cpp") == -1);
 }
 

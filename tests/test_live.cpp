@@ -62,11 +62,12 @@ TEST_CASE("window strip") {
     SUBCASE("the probe of a hit: the chosen sphere's a, b, c, discriminant, roots and color") {
         const auto lines = StripProbe(ProbeOf(scene, 0, -150, Variant{}));
         REQUIRE(lines.size() == 3);
-        CHECK(lines[0] == "C = (0, -150)  V = (0, -0.25, 1)");
+        CHECK(lines[0] == "C = (0, -150)  V = (0, -0.25, 1)  FOV 53.13 x 53.13 degrees");
         CHECK(lines[1] == "sphere 0: a = 1.0625  b = -6.5  c = 9  discriminant = 4");
         CHECK(lines[2] == "t1 = 4  t2 = 2.1176470588235294  color (255, 0, 0)");
         const auto exact = StripProbe(ProbeOf(scene, 0, -150, Variant{Precision::exact}));
         REQUIRE(exact.size() == 3);
+        CHECK(exact[0] == "C = (0, -150)  V = (0, -1/4, 1)  FOV 53.13 x 53.13 degrees");
         CHECK(exact[1] == "sphere 0: a = 17/16  b = -13/2  c = 9  discriminant = 4");
     }
     SUBCASE("the probe of a miss: the background") {

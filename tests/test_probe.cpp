@@ -567,3 +567,24 @@ TEST_CASE("probe: each root's region of Table 2-1") {
         CHECK(Parse(ProbeText(touching, 5, 5, 0, 0, variant))["sphere 0: t2 in Table 2-1"] ==
               beyond);
 }
+
+TEST_CASE("probe: the field of view, 2 atan(V / 2d) along each side") {
+    // tan(FOV / 2) is half the side over d: the viewport's edge seen from the camera.
+    for (const auto& [side, d] : std::vector<std::pair<double, double>>{{1, 1}, {2, 1}, {1, 4}}) {
+        const double fov = FieldOfViewDegrees(side, d);
+        CHECK(std::tan(fov / 2 * std::acos(-1.0) / 180) == doctest::Approx(side / (2 * d)));
+    }
+    CHECK(FieldOfViewDegrees(1, 1) == doctest::Approx(53.130102354156));
+    CHECK(FieldOfViewDegrees(2, 1) == doctest::Approx(90));
+    // --probe prints both, for the scene's own V_w, V_h and d, in every variant.
+    Scene wide = Figure2_10Scene();
+    wide.Vw = 2;
+    wide.d = 1;
+    for (const Variant& variant : AllVariants()) {
+        std::ostringstream out;
+        PrintProbe(out, wide, 60, 60, 0, 0, variant);
+        CHECK(out.str().find("FOV_x = 2 atan(V_w / 2d), degrees   90\n") != std::string::npos);
+        CHECK(out.str().find("FOV_y = 2 atan(V_h / 2d), degrees   53.13010235415598\n") !=
+              std::string::npos);
+    }
+}

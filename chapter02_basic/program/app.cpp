@@ -1,5 +1,7 @@
 #include "chapter02_basic/program/app.h"
 
+#include "chapter02_basic/diagrams/diagram.h"
+
 #include "chapter02_basic/program/progress.h"
 #include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/variants/probe.h"
@@ -133,7 +135,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         options.scene_path ? std::optional(DecimalsOf(places)) : std::nullopt;
     const SceneDecimals* written = decimals ? &*decimals : nullptr;
 
-    if (options.probe) {
+    if (options.probe && !options.diagram) {
         try {
             PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
                        options.probe->second, options.variant, written);
@@ -150,6 +152,20 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         err << "chapter02_basic: error: -o '" << PrintableName(*options.output)
             << "' is the scene file being read; writing it would destroy the scene\n";
         return 2;
+    }
+    if (options.diagram) {
+        try {
+            WriteVectorImage(*options.output,
+                             DiagramSvg(MakeDiagram(scene, options.Cw, options.Ch, *options.diagram,
+                                                    options.probe)));
+        } catch (const PixelOffCanvas& e) {
+            err << "chapter02_basic: error: " << e.what() << "\n";
+            return 2;
+        } catch (const ImageFileError& e) {
+            err << "chapter02_basic: error: " << e.what() << "\n";
+            return 1;
+        }
+        return 0;
     }
     return RenderToFile(options, scene, written, err);
 }

@@ -39,7 +39,7 @@ void ParseSize(const std::string& text, Options& options) {
 void ParseOutput(const std::string& name, const std::string& path, Options& options) {
     if (!ImageFormatOf(path))
         throw UsageError(name + " '" + PrintableName(path) +
-                         "': the file must end in .png or .ppm");
+                         "': the file must end in .png or .ppm (.svg for a --diagram)");
     options.output = path;
 }
 
@@ -150,6 +150,10 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
             options.threads = n;
         } else if (auto v = value1("--probe")) {
             options.probe = ParseProbe(*v);
+        } else if (auto v = value1("--diagram")) {
+            options.diagram = ParseDiagramPlane(*v);
+            if (!options.diagram)
+                throw UsageError("--diagram '" + PrintableName(*v) + "': expected side or top");
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
             throw UsageError("unknown option '" + PrintableName(arg) + "'");
         } else if (options.scene_path) {
@@ -161,7 +165,16 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
     }
     if (quadratic_given && options.variant.precision == Precision::exact)
         throw UsageError("--quadratic does not apply to --precision exact, which uses no formula");
-    if (options.probe && options.output)
+    const bool svg = options.output && ImageFormatOf(*options.output) == ImageFormat::svg;
+    if (options.diagram && !svg)
+        throw UsageError("--diagram draws an SVG file: give it -o FILE.svg");
+    if (svg && !options.diagram)
+        throw UsageError("-o '" + PrintableName(*options.output) +
+                         "': an .svg file holds a --diagram (side or top); write the image as "
+                         ".png or .ppm");
+    if (options.diagram && options.view != View::image)
+        throw UsageError("--diagram draws the scene's geometry; it cannot be combined with --view");
+    if (options.probe && options.output && !options.diagram)
         throw UsageError("--probe prints text; it cannot be combined with -o");
     if (options.probe && options.view != View::image)
         throw UsageError("--probe prints text; it cannot be combined with --view");
@@ -171,7 +184,7 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
 std::string Usage() {
     return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm] [--size WxH]
                        [--precision P] [--quadratic Q] [--view V]
-                       [--threads N] [--probe X,Y]
+                       [--threads N] [--probe X,Y] [--diagram side|top]
 
 Renders a scene the way Chapter 2 of Computer Graphics from Scratch does
 (the built-in Figure 2-10 scene when no SCENE file is given), in a window
@@ -197,6 +210,11 @@ Options:
                       hardware threads); the image is the same for every N
   --probe X,Y         print every value computed for canvas pixel (X, Y), in
                       the book's centered coordinates, and exit
+  --diagram PLANE     with -o FILE.svg, draw the scene's geometry instead of
+                      its image: side (the y-z plane) or top (the x-z plane),
+                      with the camera, the viewport at d, the field of view and
+                      the spheres; with --probe X,Y, also that pixel's ray and
+                      its points at t = 1, t1 and t2
   --                  every argument after it is a scene file
   -h, --help          print this help
 

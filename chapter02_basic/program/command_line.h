@@ -1,6 +1,7 @@
 #pragma once
 // The options of chapter02_basic; see Usage() or --help.
 
+#include "chapter02_basic/diagrams/diagram.h"
 #include "chapter02_basic/variants/variant.h"
 #include "chapter02_basic/variants/views.h"
 
@@ -31,6 +32,7 @@ struct Options {
     View view = View::image;                  // --view
     int threads = DefaultThreads();           // --threads
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
+    std::optional<DiagramPlane> diagram;      // --diagram side|top, with -o FILE.svg
     bool help = false;
 };
 

@@ -79,8 +79,10 @@ std::vector<std::string> StripProbe(const std::string& probe_text) {
         else
             top.emplace(name, value);
     }
-    std::vector<std::string> lines = {"C = (" + top["C_x"] + ", " + top["C_y"] + ")  V = (" +
-                                      top["V_x"] + ", " + top["V_y"] + ", " + top["V_z"] + ")"};
+    std::vector<std::string> lines = {
+        "C = (" + top["C_x"] + ", " + top["C_y"] + ")  V = (" + top["V_x"] + ", " + top["V_y"] +
+        ", " + top["V_z"] + ")  FOV " + Fixed(std::strtod(top["FOV_x"].c_str(), nullptr), 2) +
+        " x " + Fixed(std::strtod(top["FOV_y"].c_str(), nullptr), 2) + " degrees"};
     // "NULL (background)" when TraceRay chose no sphere.
     const std::string& closest = top["closest_sphere"];
     const int chosen = !closest.empty() && std::isdigit(static_cast<unsigned char>(closest[0]))

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
@@ -100,6 +101,8 @@ void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, cons
     Line(out, "V_w", Num(scene.Vw));
     Line(out, "V_h", Num(scene.Vh));
     Line(out, "d", Num(scene.d));
+    Line(out, "FOV_x = 2 atan(V_w / 2d), degrees", Num(FieldOfViewDegrees(scene.Vw, scene.d)));
+    Line(out, "FOV_y = 2 atan(V_h / 2d), degrees", Num(FieldOfViewDegrees(scene.Vh, scene.d)));
     Line(out, "O", Num(p.O));
     Line(out, "V_x = C_x * V_w / C_w", Num(p.V.x));
     Line(out, "V_y = C_y * V_h / C_h", Num(p.V.y));
@@ -193,6 +196,8 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
     Line(out, "V_w", Written(numbers.Vw, scene.Vw));
     Line(out, "V_h", Written(numbers.Vh, scene.Vh));
     Line(out, "d", Written(numbers.d, scene.d));
+    Line(out, "FOV_x = 2 atan(V_w / 2d), degrees", Num(FieldOfViewDegrees(scene.Vw, scene.d)));
+    Line(out, "FOV_y = 2 atan(V_h / 2d), degrees", Num(FieldOfViewDegrees(scene.Vh, scene.d)));
     Line(out, "O", "(0, 0, 0)");
     Line(out, "V_x = C_x * V_w / C_w", Num(Vx));
     Line(out, "V_y = C_y * V_h / C_h", Num(Vy));
@@ -261,6 +266,10 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
 }
 
 } // namespace
+
+double FieldOfViewDegrees(double side, double d) {
+    return 2 * std::atan(side / (2 * d)) * 180 / std::numbers::pi;
+}
 
 void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
     if (OnCanvas(Cw, Ch, x, y))

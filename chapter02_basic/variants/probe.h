@@ -55,6 +55,10 @@ T DiscriminantOf(const RaySphereQuadratic<T>& q, Vec3<T> D, const Sphere& sphere
         return BookDiscriminant(q, D, sphere);
 }
 
+// The chapter's field of view along a side of the viewport, in degrees: the angle
+// 2 atan(side / 2d) that the viewport's edges make at the camera (53.13 for 1 and d = 1).
+double FieldOfViewDegrees(double side, double d);
+
 // A probed pixel that is not on the canvas; what() names the canvas's ranges.
 struct PixelOffCanvas : std::invalid_argument {
     using std::invalid_argument::invalid_argument;

@@ -1,7 +1,8 @@
 #pragma once
 // Which pixels a sphere can cover at all: a box on the canvas holding every pixel whose ray
 // meets the sphere at some t >= 1, proven in exact arithmetic (docs/fast_exact.md, "Which
-// spheres can matter for a pixel"). Outside it the sphere offers TraceRay no root, so no test is needed.
+// spheres can matter for a pixel"). Outside it the sphere offers TraceRay no root, so no test is
+// needed.
 
 #include <gmpxx.h>
 
