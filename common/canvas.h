@@ -41,8 +41,8 @@ class Canvas {
 // How many pixels of two canvases of one size differ.
 long DifferingPixels(const Canvas& a, const Canvas& b);
 
-// Canvas coordinates span x in [-floor(Cw/2), ceil(Cw/2)) and likewise y
-// (docs/chapter02.md, "Canvas to screen"), the bounds of Listing 2-2's loops.
+// Canvas coordinates span x in [-floor(Cw/2), ceil(Cw/2)) and likewise y, the bounds of
+// Listing 2-2's loops (docs/chapter02.md, "Aside: Chapter 1's canvas and PutPixel").
 bool OnCanvas(int Cw, int Ch, int x, int y);
 
 // The canvas-to-screen mapping of the book's demo, extended to odd sizes.

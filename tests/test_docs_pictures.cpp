@@ -1,5 +1,5 @@
-// Every picture docs/pictures.txt lists is still what chapter02_basic renders
-// with its arguments (docs/make_pictures.sh makes them).
+// Every picture docs/tools/pictures.txt lists is still what chapter02_basic renders
+// with its arguments (docs/tools/make_pictures.sh makes them).
 
 #include "chapter02_basic/program/app.h"
 #include "common/image_file.h"
@@ -13,8 +13,19 @@
 
 using namespace cgfs;
 
+namespace {
+
+std::string Slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
 TEST_CASE("docs pictures: each is what its arguments render") {
-    std::ifstream list(CGFS_SOURCE_DIR "/docs/pictures.txt");
+    std::ifstream list(CGFS_SOURCE_DIR "/docs/tools/pictures.txt");
     REQUIRE(list);
     const auto dir = FreshFolder("pictures");
     int checked = 0;
@@ -37,11 +48,17 @@ TEST_CASE("docs pictures: each is what its arguments render") {
             // Scene paths are relative to the repository.
             args.push_back(w.find(".scene") != std::string::npos ? CGFS_SOURCE_DIR "/" + w : w);
         }
-        const std::string rendered = (dir / "rendered.png").string();
+        const bool svg = file.size() > 4 && file.compare(file.size() - 4, 4, ".svg") == 0;
+        const std::string rendered = (dir / (svg ? "rendered.svg" : "rendered.png")).string();
         args.insert(args.end(), {"-o", rendered});
         std::ostringstream out, err;
         REQUIRE(RunCommandLine(args, out, err, [](const Scene&, const Options&) { return 1; }) ==
                 0);
+        if (svg) { // a diagram: the same document, byte for byte
+            CHECK(Slurp(rendered) == Slurp(CGFS_SOURCE_DIR "/docs/images/" + file));
+            ++checked;
+            continue;
+        }
         const Canvas want = ReadPNG(rendered);
         const Canvas shown = ReadPNG(CGFS_SOURCE_DIR "/docs/images/" + file);
         REQUIRE(shown.Cw() == want.Cw());

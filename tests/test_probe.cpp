@@ -539,8 +539,9 @@ TEST_CASE("probe: exact V, a, b, c equal double's where double is exact") {
 
 TEST_CASE("probe: each root's region of Table 2-1") {
     const std::string behind = "t < 0: behind the camera",
-                      before = "0 <= t < 1: between the camera and the plane",
-                      beyond = "t >= 1: on or beyond the projection plane";
+                      before = "0 <= t <= 1: between the camera and the projection plane",
+                      beyond = "t > 1: in front of the projection plane",
+                      on = "t = 1: on the projection plane (0 <= t <= 1; t_min = 1 keeps it)";
     const Scene scenes[] = {
         LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/behind.scene"),
         LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/crossing.scene")};
@@ -563,9 +564,11 @@ TEST_CASE("probe: each root's region of Table 2-1") {
     // t = 1 exactly is on the plane: a sphere of center (0, 0, 2) and radius 1 seen head on.
     Scene touching;
     touching.spheres = {{{0, 0, 2}, 1, {1, 2, 3}}};
-    for (const Variant& variant : AllVariants())
-        CHECK(Parse(ProbeText(touching, 5, 5, 0, 0, variant))["sphere 0: t2 in Table 2-1"] ==
-              beyond);
+    for (const Variant& variant : AllVariants()) {
+        auto v = Parse(ProbeText(touching, 5, 5, 0, 0, variant));
+        CHECK(v["sphere 0: t2 in Table 2-1"] == on);
+        CHECK(v["sphere 0: t1 in Table 2-1"] == beyond);
+    }
 }
 
 TEST_CASE("probe: the field of view, 2 atan(V / 2d) along each side") {

@@ -1,4 +1,5 @@
-// PutPixel and the canvas-to-screen mapping (docs/chapter02.md, "Canvas to screen").
+// PutPixel and the canvas-to-screen mapping (docs/chapter02.md, "Aside: Chapter 1's canvas
+// and PutPixel").
 
 #include "chapter02_basic/canvas_to_viewport.h"
 #include "chapter02_basic/render.h"

@@ -157,9 +157,9 @@ std::string DiagramSvg(const Diagram& g) {
                "\" stroke-width=\"2\"" + (c.cut ? "" : " stroke-dasharray=\"6 4\"") + "/>\n";
         if (std::any_of(g.circles.begin(), g.circles.begin() + static_cast<long>(i), same))
             continue;
-        text({c.center.h, c.center.v + c.radius},
+        text({c.center.h, c.center.v - c.radius},
              (count > 1 ? "spheres " : "sphere ") + names + (c.cut ? "" : " (off the plane)"),
-             "text-anchor=\"middle\" dy=\"-6\"");
+             "text-anchor=\"middle\" dy=\"18\"");
     }
     // The viewport, V_h (or V_w) across at z = d.
     line(P(-g.viewport_side / 2, g.d), P(g.viewport_side / 2, g.d),

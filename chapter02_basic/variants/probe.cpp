@@ -59,20 +59,22 @@ std::string InRange(bool in_range, bool closer, bool infinite) {
     return infinite ? "yes, but inf is never < closest_t: no hit" : "yes, but not < closest_t";
 }
 
-// Table 2-1's region of a root, from the signs of t and of t - 1; t = 1 is in
-// front of the plane, as this code's inclusive t_min takes it.
+// Table 2-1's region of a root in the book's words, from the signs of t and of t - 1.
+// The table puts t = 1 between the camera and the plane; Listing 2-4's t_min keeps it.
 std::string TableRegion(int sign_t, int sign_t_minus_1) {
     if (sign_t < 0)
         return "t < 0: behind the camera";
     if (sign_t_minus_1 < 0)
-        return "0 <= t < 1: between the camera and the plane";
-    return "t >= 1: on or beyond the projection plane";
+        return "0 <= t <= 1: between the camera and the projection plane";
+    if (sign_t_minus_1 == 0)
+        return "t = 1: on the projection plane (0 <= t <= 1; t_min = 1 keeps it)";
+    return "t > 1: in front of the projection plane";
 }
 
 template <typename T> std::string TableRegion(T t) {
     if (!(t < std::numeric_limits<T>::infinity()))
         return "none: the line misses";
-    return TableRegion(t < 0 ? -1 : 1, t < 1 ? -1 : 1);
+    return TableRegion(t < 0 ? -1 : 1, (t > 1) - (t < 1));
 }
 
 constexpr std::size_t kNameWidth = 36;

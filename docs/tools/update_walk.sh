@@ -3,11 +3,11 @@
 # becomes the source lines its link names (the link just before it, ending in
 # #Lfirst-Llast), and each block under "<!-- chapter02_basic ARGS -->" becomes
 # what that command prints now ("| lines A-B" keeps lines A to B of it):
-#   docs/update_walk.sh build/default/chapter02_basic/chapter02_basic
+#   docs/tools/update_walk.sh build/default/chapter02_basic/chapter02_basic
 # tests/test_docs_map.cpp fails whenever either has gone stale.
 set -euo pipefail
 bin=$(realpath "$1")
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 doc=docs/chapter02.md
 awk -v bin="$bin" '
 function emit_command(args,    first, last, n, line, cmd) {

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Renders every picture docs/pictures.txt lists into docs/images/, and the
+# Renders every picture docs/tools/pictures.txt lists into docs/images/, and the
 # window's screenshot docs/images/window.png, with the built program:
-#   docs/make_pictures.sh build/default/chapter02_basic/chapter02_basic
+#   docs/tools/make_pictures.sh build/default/chapter02_basic/chapter02_basic
 set -euo pipefail
 bin=$(realpath "$1")
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 while read -r file args; do
     case "$file" in '' | '#'*) continue ;; esac
     mark=""
@@ -23,5 +23,5 @@ while read -r file args; do
             -draw "circle $sx,$sy $((sx + 10)),$sy" "docs/images/$file"
     fi
     echo "docs/images/$file"
-done <docs/pictures.txt
+done <docs/tools/pictures.txt
 tests/window_screenshot.sh "$bin" docs/images/window.png 0,-150
