@@ -104,7 +104,7 @@ class WindowLoop {
     Variant next_variant_;
     View next_view_ = View::image;
     std::exception_ptr render_error_;
-    std::chrono::steady_clock::time_point render_start_;
+    double render_ms_ = 0; // the render's own time, start to last pixel; read after the join
     bool rendering_ = false, shown_ = false;
 };
 
@@ -116,7 +116,6 @@ void WindowLoop::StartRender() {
     next_variant_ = variant_;
     next_view_ = view_;
     render_error_ = nullptr;
-    render_start_ = std::chrono::steady_clock::now();
     rendering_ = true;
     render_ = std::thread([this, scene = scene_, decimals = decimals_] {
         try {
@@ -124,8 +123,12 @@ void WindowLoop::StartRender() {
             control.threads = options_.threads;
             control.progress = [this](double f) { progress_ = f; };
             control.cancel = &cancel_;
+            const auto start = std::chrono::steady_clock::now();
             RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control,
                        decimals ? &*decimals : nullptr);
+            render_ms_ =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
         } catch (const RenderCancelled&) {
         } catch (...) {
             render_error_ = std::current_exception();
@@ -148,9 +151,8 @@ void WindowLoop::FinishRender() {
     rendering_ = false;
     if (render_error_)
         std::rethrow_exception(render_error_); // out of memory: the window cannot go on
-    strip_.render_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - render_start_)
-            .count();
+    // Not the time the loop noticed the end, which waits for its next wake.
+    strip_.render_ms = render_ms_;
     strip_.stats = next_stats_;
     strip_.variant = next_variant_;
     strip_.view = next_view_;
