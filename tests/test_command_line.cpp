@@ -6,6 +6,7 @@
 #include "chapter02_basic/render.h"
 #include "common/image_file.h"
 
+#include "tests/file_text.h"
 #include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
@@ -56,13 +57,6 @@ std::vector<std::string> Listing(const fs::path& dir) {
 
 void WriteFile(const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
-}
-
-std::string Slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 const std::string kTry = " (see --help)\n";

@@ -15,6 +15,7 @@
 #include <doctest/doctest.h>
 
 #include <gmpxx.h>
+#include <utility>
 
 #include <algorithm>
 #include <array>
@@ -306,8 +307,10 @@ TEST_CASE("decimal exact: crossing_plane's six rays that leave green at exactly 
     const Scene scene = LoadSceneFile(kScenes + "extreme/crossing_plane.scene", &places);
     const SceneDecimals decimals = DecimalsOf(places);
     const Color green{0, 255, 0};
-    for (const auto& [x, y] :
+    for (const auto& item :
          {std::pair{8, -136}, {8, -104}, {40, -200}, {40, -40}, {104, -8}, {136, -8}}) {
+        const auto& x = std::get<0>(item);
+        const auto& y = std::get<1>(item);
         CAPTURE(x);
         CAPTURE(y);
         const ExactTrace trace = TraceRayExact(scene, 400, 400, x, y, &decimals);

@@ -4,6 +4,7 @@
 #include "chapter02_basic/program/app.h"
 #include "chapter02_basic/variants/probe.h"
 
+#include "tests/file_text.h"
 #include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
@@ -125,11 +126,8 @@ TEST_CASE("diagram: --diagram on the command line") {
     const auto dir = FreshFolder("diagram");
     const std::string path = (dir / "ray.svg").string();
     CHECK(run({"--diagram", "side", "--probe", "0,-150", "-o", path}) == 0);
-    std::ifstream in(path);
-    std::stringstream svg;
-    svg << in.rdbuf();
-    CHECK(svg.str() == DiagramSvg(MakeDiagram(Figure2_10Scene(), 600, 600, DiagramPlane::side,
-                                              std::pair{0, -150})));
+    CHECK(Slurp(path) == DiagramSvg(MakeDiagram(Figure2_10Scene(), 600, 600, DiagramPlane::side,
+                                                std::pair{0, -150})));
     std::string err;
     CHECK(run({"--diagram", "front", "-o", path}, &err) == 2);
     CHECK(err == "chapter02_basic: error: --diagram 'front': expected side or top (see --help)\n");

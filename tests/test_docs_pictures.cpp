@@ -4,6 +4,7 @@
 #include "chapter02_basic/program/app.h"
 #include "common/image_file.h"
 
+#include "tests/file_text.h"
 #include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
@@ -12,17 +13,6 @@
 #include <sstream>
 
 using namespace cgfs;
-
-namespace {
-
-std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-} // namespace
 
 TEST_CASE("docs pictures: each is what its arguments render") {
     std::ifstream list(CGFS_SOURCE_DIR "/docs/tools/pictures.txt");

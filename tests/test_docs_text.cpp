@@ -1,6 +1,8 @@
 // The text a reader reads: no control characters in the pages, the README or the sources,
 // and every reference of the form FILE.md, "SECTION" names a section that exists.
 
+#include "tests/file_text.h"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -15,13 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kRoot = CGFS_SOURCE_DIR;
-
-std::string Slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // The README, every page under docs/, and every source and script the repository keeps.
 std::vector<fs::path> ReadersFiles() {

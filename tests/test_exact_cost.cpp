@@ -16,6 +16,7 @@
 #include <doctest/doctest.h>
 
 #include <gmpxx.h>
+#include <utility>
 
 #include <cfloat>
 #include <cmath>
@@ -239,7 +240,9 @@ TEST_CASE("exact cost: every variant's probe at the parser's extremes") {
     const std::vector<std::pair<double, double>> forms = {
         {1e30, 1e-30}, {1e25, 1e-25}, {1e22, 1e-22}, {1e9, 1e-7}, {1e30, 1e30}, {1e-30, 1e-30}};
     int n = 0;
-    for (const auto& [M, m] : forms) {
+    for (const auto& item : forms) {
+        const auto& M = std::get<0>(item);
+        const auto& m = std::get<1>(item);
         const std::string file = (dir / ("form_" + std::to_string(n++) + ".scene")).string();
         std::ofstream(file) << SceneText(M, m);
         const Scene scene = LoadSceneFile(file);

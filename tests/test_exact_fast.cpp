@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace cgfs;
@@ -56,7 +57,9 @@ TEST_CASE("exact fast: the reference image on every shipped and extreme scene") 
     REQUIRE(files.size() == 17);
     for (const auto& file : files) {
         const Written s = Loaded(file);
-        for (auto [Cw, Ch] : {std::pair{1, 1}, {2, 1}, {1, 3}, {9, 7}, {64, 48}, {101, 75}}) {
+        for (auto item : {std::pair{1, 1}, {2, 1}, {1, 3}, {9, 7}, {64, 48}, {101, 75}}) {
+            const auto& Cw = std::get<0>(item);
+            const auto& Ch = std::get<1>(item);
             CAPTURE(file.filename().string());
             CAPTURE(Cw);
             CAPTURE(Ch);
@@ -150,7 +153,9 @@ TEST_CASE("exact fast: a footprint holds every pixel its sphere covers, and insi
     whole.decimals.Vw = *ParseDecimal("4"), whole.decimals.Vh = *ParseDecimal("3");
     scenes.emplace_back("figure_2_10 through 4 x 3", whole);
     int inside = 0, cut = 0;
-    for (const auto& [name, s] : scenes) {
+    for (const auto& item : scenes) {
+        const auto& name = std::get<0>(item);
+        const auto& s = std::get<1>(item);
         const ExactNumbers n = NumbersOf(s.scene, &s.decimals);
         const int Cw = 120, Ch = 90;
         for (std::size_t i = 0; i < s.scene.spheres.size(); ++i) {

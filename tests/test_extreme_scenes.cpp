@@ -18,6 +18,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace cgfs;
@@ -178,7 +179,9 @@ TEST_CASE("extreme scene inside_sphere: wrong pixels per variant") {
 TEST_CASE("extreme scene tangent_rays: four pixel rays are exactly tangent, and hit") {
     // Canvas (63, 0): D = (63 Vw / 200, 0, d) = (2079, 0, 2161120) / 2^21; its distance to
     // the center (0, 0, 2161121) is 2161121 * 2079 / sqrt(2079^2 + 2161120^2) = 2079 = r.
-    for (auto [x, y] : {std::pair{63, 0}, {-63, 0}, {0, 63}, {0, -63}}) {
+    for (auto item : {std::pair{63, 0}, {-63, 0}, {0, 63}, {0, -63}}) {
+        const auto& x = std::get<0>(item);
+        const auto& y = std::get<1>(item);
         CAPTURE(x);
         CAPTURE(y);
         CHECK(Trace("tangent_rays", x, y).sphere == 0);
@@ -244,7 +247,9 @@ TEST_CASE("extreme scene decimal_tangents: thirteen rays touch a sphere exactly,
     const std::vector<std::pair<int, int>> red = {{75, 0},  {-75, 0},  {0, 75},   {0, -75},
                                                   {45, 60}, {-45, 60}, {45, -60}, {-45, -60},
                                                   {60, 45}, {-60, 45}, {60, -45}, {-60, -45}};
-    for (const auto& [x, y] : red) {
+    for (const auto& item : red) {
+        const auto& x = std::get<0>(item);
+        const auto& y = std::get<1>(item);
         CAPTURE(x);
         CAPTURE(y);
         const ExactTrace trace = Trace("decimal_tangents", x, y);
@@ -314,9 +319,11 @@ TEST_CASE("ranges: a center coordinate too small to matter is accepted, the ends
         // Far below the range, beside terms that dwarf it: c holds r^2, a holds d^2. The
         // image is the one with those coordinates 0, and no root is NaN.
         const double tiny = p == Precision::float_ ? 1e-30 : 1e-300;
-        for (const auto& [center, radius] : {std::pair{Vec3<double>{tiny, -tiny, 5}, 1.0},
-                                             {Vec3<double>{0, tiny, 3}, 1.0},
-                                             {Vec3<double>{tiny, tiny, tiny}, 2.0}}) {
+        for (const auto& item : {std::pair{Vec3<double>{tiny, -tiny, 5}, 1.0},
+                                 {Vec3<double>{0, tiny, 3}, 1.0},
+                                 {Vec3<double>{tiny, tiny, tiny}, 2.0}}) {
+            const auto& center = std::get<0>(item);
+            const auto& radius = std::get<1>(item);
             CAPTURE(center.x);
             CAPTURE(center.z);
             const Scene scene = OneSphere(center, radius);

@@ -2,6 +2,7 @@
 
 #include "common/image_file.h"
 
+#include "tests/file_text.h"
 #include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
@@ -15,13 +16,6 @@ using namespace cgfs;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 Canvas TwoByOne() {
     Canvas c(2, 1);

@@ -10,6 +10,7 @@
 #include "chapter02_basic/variants/variant.h"
 #include "chapter02_basic/variants/views.h"
 
+#include "tests/file_text.h"
 #include "tests/fresh_folder.h"
 
 #include <doctest/doctest.h>
@@ -23,18 +24,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 using namespace cgfs;
 
 namespace {
-
-std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 Scene Shipped(const std::string& name) {
     return LoadSceneFile(CGFS_SOURCE_DIR "/chapter02_basic/scenes/" + name + ".scene");
@@ -47,7 +42,9 @@ TEST_CASE("parallel render: Render's image for every thread count") {
                             Shipped("extreme/telephoto_1e8")};
     for (const Scene& scene : scenes)
         for (const Variant& variant : AllVariants())
-            for (auto [Cw, Ch] : {std::pair{1, 1}, {2, 1}, {3, 2}, {17, 13}, {64, 33}}) {
+            for (auto item : {std::pair{1, 1}, {2, 1}, {3, 2}, {17, 13}, {64, 33}}) {
+                const auto& Cw = std::get<0>(item);
+                const auto& Ch = std::get<1>(item);
                 CAPTURE(Name(variant));
                 CAPTURE(Cw);
                 CAPTURE(Ch);

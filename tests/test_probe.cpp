@@ -16,6 +16,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace cgfs;
@@ -485,7 +486,9 @@ template <typename T> void CheckBookRoots(const Scene& scene, int Cw, int Ch, in
 TEST_CASE("probe: on every shipped scene, Listing 2-5's roots and Render's pixels") {
     const int Cw = 21, Ch = 15;
     int scenes = 0;
-    for (const auto& [name, scene] : ShippedScenes()) {
+    for (const auto& item : ShippedScenes()) {
+        const auto& name = std::get<0>(item);
+        const auto& scene = std::get<1>(item);
         CAPTURE(name);
         ++scenes;
         for (const Variant& variant : AllVariants()) {

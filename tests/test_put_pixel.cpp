@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <climits>
 #include <limits>
+#include <utility>
 #include <vector>
 
 using namespace cgfs;
@@ -165,7 +166,9 @@ TEST_CASE("OnCanvas") {
 
 TEST_CASE("ForEachCanvasPixel") {
     // Listing 2-2's loops as render.h runs them: the same pixels, in the same order.
-    for (auto [Cw, Ch] : std::vector<std::pair<int, int>>{{5, 3}, {4, 4}, {1, 1}, {2, 7}, {6, 1}}) {
+    for (auto item : std::vector<std::pair<int, int>>{{5, 3}, {4, 4}, {1, 1}, {2, 7}, {6, 1}}) {
+        const auto& Cw = std::get<0>(item);
+        const auto& Ch = std::get<1>(item);
         CAPTURE(Cw);
         CAPTURE(Ch);
         // V_w = C_w and V_h = C_h make D = (C_x, C_y, d) exactly.
