@@ -80,7 +80,9 @@ TEST_CASE("diagram: Figure 2-9's ray, pixel (0, -150) meeting the red sphere at 
     CHECK(svg.find(">t2 = 2.11765 (sphere 0): closest_t</text>") != std::string::npos);
     CHECK(svg.find(">FOV 53.1301&#176;</text>") != std::string::npos);
     CHECK(svg.find(">viewport: V_h = 1 at d = 1</text>") != std::string::npos);
-    CHECK(svg.find(">spheres 1, 2 (off the plane)</text>") != std::string::npos);
+    CHECK(svg.find(">sphere 0: its cut by the plane</text>") != std::string::npos);
+    CHECK(svg.find(">spheres 1, 2 (off the plane): its outline, dashed</text>") !=
+          std::string::npos);
     // On the page, the marks lie on one line through O, at distances in proportion to t.
     const std::vector<PageMark> marks = PageMarks(svg);
     REQUIRE(marks.size() == 3);
@@ -90,6 +92,16 @@ TEST_CASE("diagram: Figure 2-9's ray, pixel (0, -150) meeting the red sphere at 
     CHECK(dy == doctest::Approx(-dx * -0.25).epsilon(1e-3)); // y = -z/4, y up the page
     CHECK(marks[2].x == doctest::Approx(marks[0].x + dx * (marks[2].t - 1)).epsilon(1e-3));
     CHECK(marks[2].y == doctest::Approx(marks[0].y + dy * (marks[2].t - 1)).epsilon(1e-3));
+}
+
+TEST_CASE("diagram: a tangent ray, whose one double root TraceRay takes as t1") {
+    // Pixel (0, 0): D = (0, 0, 1) touches the red sphere at its top, (0, 0, 3).
+    const Diagram g = MakeDiagram(Figure2_10Scene(), 600, 600, DiagramPlane::side, std::pair{0, 0});
+    REQUIRE(g.marks.size() == 3);
+    CHECK(g.marks[1].t == 3);
+    CHECK(g.marks[2].t == 3);
+    CHECK(g.marks[1].chosen); // t1 = 3 becomes closest_t; t2 = 3 is not < closest_t
+    CHECK_FALSE(g.marks[2].chosen);
 }
 
 TEST_CASE("diagram: the top view of Figure 2-10, and a wider field of view") {

@@ -85,7 +85,9 @@ Diagram MakeDiagram(const Scene& scene, int Cw, int Ch, DiagramPlane plane,
             for (const auto& [name, t] : {std::pair{"t1", s.t1}, std::pair{"t2", s.t2}}) {
                 if (!std::isfinite(t))
                     continue;
-                const bool chosen = static_cast<int>(i) == p.closest_sphere && t == p.closest_t;
+                // The root that last became closest_t in Listing 2-4: t2's when it did, else t1's.
+                const bool chosen = static_cast<int>(i) == p.closest_sphere &&
+                                    (std::string(name) == "t2") == s.t2_closer;
                 g.marks.push_back({name, static_cast<int>(i), t, at(t), chosen});
                 t_far = std::max(t_far, t);
             }
@@ -112,7 +114,28 @@ std::string DiagramSvg(const Diagram& g) {
     const double span_v = std::max(g.high.v - g.low.v, 1e-300);
     const double scale =
         std::min((kWidth - 2 * kMargin) / span_h, (kMaxHeight - 2 * kMargin) / span_v);
-    const double height = std::ceil(span_v * scale + 2 * kMargin);
+    // Below the drawing, a legend: a line for each circle, and one for the ray.
+    std::vector<std::pair<std::size_t, std::string>> legend; // circle, its label
+    for (std::size_t i = 0; i < g.circles.size(); ++i) {
+        const DiagramCircle& c = g.circles[i];
+        // Spheres the plane shows as one circle share one line.
+        const auto same = [&](const DiagramCircle& o) {
+            return o.center.h == c.center.h && o.center.v == c.center.v && o.radius == c.radius;
+        };
+        if (std::any_of(g.circles.begin(), g.circles.begin() + static_cast<long>(i), same))
+            continue;
+        std::string names;
+        int count = 0;
+        for (const DiagramCircle& o : g.circles)
+            if (same(o))
+                names += (count++ == 0 ? "" : ", ") + std::to_string(o.sphere);
+        legend.push_back(
+            {i, (count > 1 ? "spheres " : "sphere ") + names +
+                    (c.cut ? ": its cut by the plane" : " (off the plane): its outline, dashed")});
+    }
+    constexpr double kRow = 20;
+    const double drawing = std::ceil(span_v * scale + 2 * kMargin);
+    const double height = drawing + kRow * (legend.size() + (g.pixel ? 1 : 0)) + 8;
     const auto X = [&](double h) { return Short(kMargin + (h - g.low.h) * scale); };
     const auto Y = [&](double v) { return Short(kMargin + (g.high.v - v) * scale); };
     std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Short(kWidth) +
@@ -123,6 +146,9 @@ std::string DiagramSvg(const Diagram& g) {
     const auto line = [&](PlanePoint a, PlanePoint b, const std::string& style) {
         svg += "<line x1=\"" + X(a.h) + "\" y1=\"" + Y(a.v) + "\" x2=\"" + X(b.h) + "\" y2=\"" +
                Y(b.v) + "\" " + style + "/>\n";
+    };
+    const auto page_text = [&](double x, double y, const std::string& words) {
+        svg += "<text x=\"" + Short(x) + "\" y=\"" + Short(y) + "\">" + words + "</text>\n";
     };
     const auto text = [&](PlanePoint at, const std::string& words, const std::string& style) {
         svg += "<text x=\"" + X(at.h) + "\" y=\"" + Y(at.v) + "\" " + style + ">" + words +
@@ -140,27 +166,11 @@ std::string DiagramSvg(const Diagram& g) {
     for (const double sign : {-1.0, 1.0})
         line(P(0, 0), P(sign * g.viewport_side / 2 * reach, g.d * reach),
              "class=\"fov\" stroke=\"#999999\" stroke-dasharray=\"5 4\"");
-    for (std::size_t i = 0; i < g.circles.size(); ++i) {
-        const DiagramCircle& c = g.circles[i];
-        // Spheres the plane shows as one circle share one label.
-        const auto same = [&](const DiagramCircle& o) {
-            return o.center.h == c.center.h && o.center.v == c.center.v && o.radius == c.radius;
-        };
-        std::string names;
-        int count = 0;
-        for (const DiagramCircle& o : g.circles)
-            if (same(o))
-                names += (count++ == 0 ? "" : ", ") + std::to_string(o.sphere);
+    for (const DiagramCircle& c : g.circles)
         svg += "<circle class=\"sphere\" data-sphere=\"" + std::to_string(c.sphere) + "\" cx=\"" +
                X(c.center.h) + "\" cy=\"" + Y(c.center.v) + "\" r=\"" + Short(c.radius * scale) +
                "\" fill=\"" + Hex(c.color) + "\" fill-opacity=\"0.3\" stroke=\"" + Hex(c.color) +
                "\" stroke-width=\"2\"" + (c.cut ? "" : " stroke-dasharray=\"6 4\"") + "/>\n";
-        if (std::any_of(g.circles.begin(), g.circles.begin() + static_cast<long>(i), same))
-            continue;
-        text({c.center.h, c.center.v - c.radius},
-             (count > 1 ? "spheres " : "sphere ") + names + (c.cut ? "" : " (off the plane)"),
-             "text-anchor=\"middle\" dy=\"18\"");
-    }
     // The viewport, V_h (or V_w) across at z = d.
     line(P(-g.viewport_side / 2, g.d), P(g.viewport_side / 2, g.d),
          "class=\"viewport\" stroke=\"black\" stroke-width=\"4\"");
@@ -189,11 +199,21 @@ std::string DiagramSvg(const Diagram& g) {
                  std::string(row++ % 2 == 0 ? "dy=\"-10\"" : "dy=\"20\"") + " dx=\"4\"" +
                      (m.chosen ? " font-weight=\"bold\"" : ""));
         }
-        text({g.low.h, g.low.v},
-             "the ray of pixel C = (" + std::to_string(g.pixel->first) + ", " +
-                 std::to_string(g.pixel->second) + "): P = O + t D",
-             "dy=\"32\"");
     }
+    double y = drawing;
+    for (const auto& [i, label] : legend) {
+        const DiagramCircle& c = g.circles[i];
+        svg += "<rect x=\"" + Short(kMargin) + "\" y=\"" + Short(y - 11) +
+               "\" width=\"14\" height=\"14\" fill=\"" + Hex(c.color) +
+               "\" fill-opacity=\"0.3\" stroke=\"" + Hex(c.color) + "\" stroke-width=\"2\"" +
+               (c.cut ? "" : " stroke-dasharray=\"3 2\"") + "/>\n";
+        page_text(kMargin + 22, y, label);
+        y += kRow;
+    }
+    if (g.pixel)
+        page_text(kMargin, y,
+                  "the ray of pixel C = (" + std::to_string(g.pixel->first) + ", " +
+                      std::to_string(g.pixel->second) + "): P = O + t D, from O through V");
     svg += "</svg>\n";
     return svg;
 }

@@ -458,8 +458,8 @@ std::string Legend(View view, const ViewStats& stats) {
                ") to dark (t = " + Format("%.4g", stats.t_far) +
                "), logarithmic; background: no hit";
     case View::regions:
-        return "regions (Table 2-1) of the smallest root: purple t < 0, orange 0 <= t <= 1, green "
-               "t > 1; t = 1 is green, as Listing 2-4's t_min keeps it";
+        return "regions (Table 2-1) of the smallest root: purple t < 0, orange 0 <= t < 1, green "
+               "t = 1 and t > 1 (Listing 2-4's t_min keeps t = 1)";
     case View::error:
         return std::to_string(stats.differing_pixels) +
                " pixels differ from the exact image (magenta); the rest faded";

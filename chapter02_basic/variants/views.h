@@ -35,7 +35,7 @@ inline constexpr Color kMeets[4] = {{245, 245, 245}, // discriminant > 0 for 0, 
                                     {60, 110, 200},
                                     {20, 30, 110}};
 inline constexpr Color kBehind{170, 70, 190};      // regions: t < 0
-inline constexpr Color kBeforePlane{240, 170, 40}; // regions: 0 <= t <= 1, but t = 1
+inline constexpr Color kBeforePlane{240, 170, 40}; // regions: 0 <= t < 1
 inline constexpr Color kInScene{60, 160, 90};      // regions: t >= 1
 } // namespace view_colors
 
