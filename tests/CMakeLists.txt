@@ -15,7 +15,7 @@ endif()
 add_executable(chapter02_tests main.cpp ${test_sources})
 target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_bench doctest::doctest PkgConfig::stb)
 target_compile_definitions(chapter02_tests PRIVATE
-  CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGFS_VERSION="${PROJECT_VERSION}")
 doctest_discover_tests(chapter02_tests ADD_LABELS 1)
 
 # The real binary (with --no-memory under the sanitizers, whose shadow memory

@@ -121,6 +121,9 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
         {{"-o", (dir / "out").string()},
          "-o '" + (dir / "out").string() +
              "': the file must end in .png or .ppm (.svg for a --diagram)"},
+        {{"-o", (dir / ".png").string()},
+         "-o '" + (dir / ".png").string() + "': the file's name is empty before its extension"},
+        {{"-o", ".PPM"}, "-o '.PPM': the file's name is empty before its extension"},
         {{"-o"}, "option '-o' needs a value"},
         {{"--frobnicate", "-o", out}, "unknown option '--frobnicate'"},
         {{"-x", "-o", out}, "unknown option '-x'"},
@@ -449,4 +452,20 @@ TEST_CASE("command line: text that cannot be written exits 1") {
         CHECK(status == 1);
         CHECK(err.str() == "chapter02_basic: error: cannot write to standard output\n");
     }
+}
+
+TEST_CASE("command line: numbers as people type them, and --version") {
+    // --size takes x or X, as 800x600 or 800X600; --threads leading zeros, as --size does.
+    Options o = ParseCommandLine({"--size", "800X600", "--threads", "00002"});
+    CHECK(o.Cw == 800);
+    CHECK(o.Ch == 600);
+    CHECK(o.threads == 2);
+    CHECK(ParseCommandLine({"--threads", "0000000000000000000001"}).threads == 1);
+    CHECK_THROWS_WITH_AS(ParseCommandLine({"--threads", "000257"}),
+                         "--threads '000257': expected a whole number 1..256", UsageError);
+    std::ostringstream out, err;
+    CHECK(RunCommandLine({"--version"}, out, err, [](auto&&...) { return 1; }) == 0);
+    CHECK(out.str() == "chapter02_basic " CGFS_VERSION
+                       " (Computer Graphics from Scratch, Chapter 2: Basic Raytracing)\n");
+    CHECK(err.str().empty());
 }

@@ -112,6 +112,11 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         out << Usage();
         return FinishOutput(out, err);
     }
+    if (options.version) {
+        out << "chapter02_basic " CGFS_VERSION
+               " (Computer Graphics from Scratch, Chapter 2: Basic Raytracing)\n";
+        return FinishOutput(out, err);
+    }
 
     Scene scene;
     ScenePlaces places;

@@ -11,16 +11,23 @@ namespace cgfs {
 
 namespace {
 
-// One side of --size: digits only, 1..kMaxCanvasSide.
-int ParseSide(const std::string& text, const std::string& whole) {
+// A whole number written with digits only, leading zeros allowed however many; past them,
+// more than `most` allows reads as most + 1 (stoi would overflow). Nothing for other text.
+std::optional<int> WholeNumber(const std::string& text, int most) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-        throw UsageError("--size '" + PrintableName(whole) +
-                         "': expected WxH, two whole numbers such as 600x600");
-    // Leading zeros are allowed, however many; past them, more than five digits is
-    // out of range however many there are (stoi would overflow).
+        return std::nullopt;
     const std::string significant =
         text.substr(std::min(text.find_first_not_of('0'), text.size() - 1));
-    const int side = significant.size() > 5 ? kMaxCanvasSide + 1 : std::stoi(significant);
+    return significant.size() > std::to_string(most).size() ? most + 1 : std::stoi(significant);
+}
+
+// One side of --size: 1..kMaxCanvasSide.
+int ParseSide(const std::string& text, const std::string& whole) {
+    const std::optional<int> n = WholeNumber(text, kMaxCanvasSide);
+    if (!n)
+        throw UsageError("--size '" + PrintableName(whole) +
+                         "': expected WxH, two whole numbers such as 600x600");
+    const int side = *n;
     if (side < 1 || side > kMaxCanvasSide)
         throw UsageError("--size '" + PrintableName(whole) + "': each side must be 1.." +
                          std::to_string(kMaxCanvasSide));
@@ -28,7 +35,7 @@ int ParseSide(const std::string& text, const std::string& whole) {
 }
 
 void ParseSize(const std::string& text, Options& options) {
-    const std::size_t x = text.find('x');
+    const std::size_t x = text.find_first_of("xX");
     if (x == std::string::npos)
         throw UsageError("--size '" + PrintableName(text) +
                          "': expected WxH, two whole numbers such as 600x600");
@@ -37,6 +44,10 @@ void ParseSize(const std::string& text, Options& options) {
 }
 
 void ParseOutput(const std::string& name, const std::string& path, Options& options) {
+    const std::string file = path.substr(path.find_last_of('/') + 1);
+    if (file.size() == 4 && ImageFormatOf("x" + file))
+        throw UsageError(name + " '" + PrintableName(path) +
+                         "': the file's name is empty before its extension");
     if (!ImageFormatOf(path))
         throw UsageError(name + " '" + PrintableName(path) +
                          "': the file must end in .png or .ppm (.svg for a --diagram)");
@@ -114,6 +125,8 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
             options_end = true;
         } else if (arg == "-h" || arg == "--help") {
             options.help = true;
+        } else if (arg == "--version") {
+            options.version = true;
         } else if (auto v = value("-o", "-o/--output")) {
             ParseOutput("-o", *v, options);
         } else if (auto v = value("--output", "-o/--output")) {
@@ -141,9 +154,7 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
             options.view = *view;
         } else if (auto v = value1("--threads")) {
             const std::string& t = *v;
-            const bool digits = !t.empty() && t.size() <= 3 &&
-                                t.find_first_not_of("0123456789") == std::string::npos;
-            const int n = digits ? std::stoi(t) : 0;
+            const int n = WholeNumber(t, kMaxThreads).value_or(0);
             if (n < 1 || n > kMaxThreads)
                 throw UsageError("--threads '" + PrintableName(t) +
                                  "': expected a whole number 1.." + std::to_string(kMaxThreads));
@@ -216,6 +227,7 @@ Options:
                       the spheres; with --probe X,Y, also that pixel's ray and
                       its points at t = 1, t1 and t2
   --                  every argument after it is a scene file
+  --version           print the program's version
   -h, --help          print this help
 
 Window keys:

@@ -33,7 +33,7 @@ struct Options {
     int threads = DefaultThreads();           // --threads
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     std::optional<DiagramPlane> diagram;      // --diagram side|top, with -o FILE.svg
-    bool help = false;
+    bool help = false, version = false;
 };
 
 Options ParseCommandLine(const std::vector<std::string>& args);

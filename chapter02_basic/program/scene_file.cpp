@@ -310,6 +310,16 @@ Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
 // `subject` names the value in the message: "the radius must be > 0".
 Number Parser::ReadPositive(std::string_view name, std::string_view subject, bool x_may_follow) {
     const Number n = ReadNumber(name, x_may_follow);
+    // "0,6": a decimal comma, where a comma can only end the number.
+    if (i_ + 1 < t_.size() && t_[i_] == ',' && IsDigit(t_[i_ + 1])) {
+        std::size_t k = i_ + 1;
+        while (k < t_.size() && IsDigit(t_[k]))
+            ++k;
+        const std::string fraction(t_.substr(i_ + 1, k - i_ - 1));
+        Fail(n.position, Quote(std::string(n.text) + "," + fraction) +
+                             " has a decimal comma; numbers here take a point, " +
+                             Quote(std::string(n.text) + "." + fraction));
+    }
     if (!(n.value > 0))
         Fail(n.position, std::string(subject) + " must be > 0, found " + Quote(n.text));
     return n;
