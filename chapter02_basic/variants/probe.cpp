@@ -18,21 +18,22 @@ namespace cgfs {
 
 namespace {
 
-// Enough digits to round-trip in each precision.
-std::string Num(float v) {
-    char s[64];
-    std::snprintf(s, sizeof s, "%.9g", static_cast<double>(v));
+// The digits that round-trip each type, whatever its width (max_digits10: 9 for float,
+// 17 for double, 21 for x87's long double, 36 for a 128-bit quad).
+template <typename T> std::string RoundTrip(T v) {
+    char s[96];
+    std::snprintf(s, sizeof s, "%.*Lg", std::numeric_limits<T>::max_digits10,
+                  static_cast<long double>(v));
     return s;
+}
+std::string Num(float v) {
+    return RoundTrip(v);
 }
 std::string Num(double v) {
-    char s[64];
-    std::snprintf(s, sizeof s, "%.17g", v);
-    return s;
+    return RoundTrip(v);
 }
 std::string Num(long double v) {
-    char s[80];
-    std::snprintf(s, sizeof s, "%.21Lg", v);
-    return s;
+    return RoundTrip(v);
 }
 
 // "(x, y, z)", appended piece by piece (GCC 12 warns falsely on "(" + string).
