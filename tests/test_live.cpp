@@ -49,10 +49,8 @@ TEST_CASE("window keys") {
 
 namespace {
 
-std::string ProbeOf(const Scene& scene, int x, int y, const Variant& variant) {
-    std::ostringstream text;
-    PrintProbe(text, scene, 600, 600, x, y, variant);
-    return text.str();
+ProbeReport ProbeOf(const Scene& scene, int x, int y, const Variant& variant) {
+    return Report(scene, 600, 600, x, y, variant);
 }
 
 } // namespace

@@ -1,11 +1,7 @@
 #include "chapter02_basic/program/live.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
-#include <cstdlib>
-#include <map>
-#include <sstream>
 
 namespace cgfs {
 
@@ -59,43 +55,32 @@ std::vector<std::string> StripLines(const StripState& s) {
     return lines;
 }
 
-std::vector<std::string> StripProbe(const std::string& probe_text) {
-    // "name    value" lines; a sphere's lines are indented under "sphere  N".
-    std::map<std::string, std::string> top;
-    std::vector<std::map<std::string, std::string>> spheres;
-    std::istringstream in(probe_text);
-    constexpr std::size_t kValueColumn = 36; // where --probe's values start
-    for (std::string line; std::getline(in, line);) {
-        if (line.size() <= kValueColumn)
-            continue;
-        const std::string value = line.substr(kValueColumn);
-        const bool indented = line.rfind("  ", 0) == 0;
-        std::string name = line.substr(indented ? 2 : 0, kValueColumn - (indented ? 2 : 0));
-        name = name.substr(0, std::min({name.find(" ="), name.find(','), name.find("  ")}));
-        if (!indented && name == "sphere")
-            spheres.emplace_back();
-        else if (indented && !spheres.empty())
-            spheres.back().emplace(name, value);
-        else
-            top.emplace(name, value);
-    }
-    std::vector<std::string> lines = {
-        "C = (" + top["C_x"] + ", " + top["C_y"] + ")  V = (" + top["V_x"] + ", " + top["V_y"] +
-        ", " + top["V_z"] + ")  FOV " + Fixed(std::strtod(top["FOV_x"].c_str(), nullptr), 2) +
-        " x " + Fixed(std::strtod(top["FOV_y"].c_str(), nullptr), 2) + " degrees"};
-    // "NULL (background)" when TraceRay chose no sphere.
-    const std::string& closest = top["closest_sphere"];
-    const int chosen = !closest.empty() && std::isdigit(static_cast<unsigned char>(closest[0]))
-                           ? std::atoi(closest.c_str())
-                           : -1;
-    if (chosen < 0 || chosen >= static_cast<int>(spheres.size())) {
-        lines.push_back("TraceRay: background, no root in [t_min, t_max]; color " + top["color"]);
+std::vector<std::string> StripProbe(const ProbeReport& r) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + string.
+    std::string where = "C = (";
+    where.append(std::to_string(r.Cx)).append(", ").append(std::to_string(r.Cy));
+    where.append(")  V = (").append(r.Vx).append(", ").append(r.Vy).append(", ").append(r.Vz);
+    where.append(")  FOV ").append(Fixed(r.fov_x, 2)).append(" x ").append(Fixed(r.fov_y, 2));
+    where.append(" degrees");
+    std::string color = "(";
+    color.append(std::to_string(r.color.r)).append(", ").append(std::to_string(r.color.g));
+    color.append(", ").append(std::to_string(r.color.b)).append(")");
+    std::vector<std::string> lines = {where};
+    if (r.closest_sphere < 0 || r.closest_sphere >= static_cast<int>(r.spheres.size())) {
+        lines.push_back("TraceRay: background, no root in [t_min, t_max]; color " + color);
         return lines;
     }
-    auto& s = spheres[static_cast<std::size_t>(chosen)];
-    lines.push_back("sphere " + std::to_string(chosen) + ": a = " + s["a"] + "  b = " + s["b"] +
-                    "  c = " + s["c"] + "  discriminant = " + s["discriminant"]);
-    lines.push_back("t1 = " + s["t1"] + "  t2 = " + s["t2"] + "  color " + top["color"]);
+    const SphereReport& s = r.spheres[static_cast<std::size_t>(r.closest_sphere)];
+    std::string sphere = "sphere ";
+    sphere.append(std::to_string(r.closest_sphere)).append(": a = ").append(s.a);
+    sphere.append("  b = ").append(s.b).append("  c = ").append(s.c);
+    sphere.append("  discriminant = ").append(s.discriminant);
+    lines.push_back(sphere);
+    // A chosen sphere has both roots (a hit has a discriminant >= 0).
+    std::string roots = "t1 = ";
+    roots.append(s.roots.at(0).value).append("  t2 = ").append(s.roots.at(1).value);
+    roots.append("  color ").append(color);
+    lines.push_back(roots);
     return lines;
 }
 

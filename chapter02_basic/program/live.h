@@ -4,6 +4,7 @@
 // watch on the scene file.
 
 #include "chapter02_basic/scene.h"
+#include "chapter02_basic/variants/probe.h"
 #include "chapter02_basic/variants/variant.h"
 #include "chapter02_basic/variants/views.h"
 
@@ -37,10 +38,10 @@ struct StripState {
 };
 std::vector<std::string> StripLines(const StripState& state);
 
-// The pixel's values that the strip shows, read from --probe's text (so both
-// always agree): C, V, and for the sphere TraceRay chose a, b, c, the
-// discriminant, t1, t2 and the color, or the background.
-std::vector<std::string> StripProbe(const std::string& probe_text);
+// The pixel's values that the strip shows, from the report --probe prints (so both
+// always agree): C, V, the field of view, and for the sphere TraceRay chose a, b, c,
+// the discriminant, t1, t2 and the color, or the background.
+std::vector<std::string> StripProbe(const ProbeReport& report);
 
 // Watches a file for a change that has settled: rewritten in place, replaced by
 // rename, deleted and created again. Poll() says true once per settled change,

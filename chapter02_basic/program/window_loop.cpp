@@ -69,10 +69,8 @@ class WindowLoop {
     void FinishRender();
     void Reload();
     void ShowStrip();
-    std::string ProbeText(int x, int y) const {
-        std::ostringstream text;
-        PrintProbe(text, scene_, options_.Cw, options_.Ch, x, y, variant_, Decimals());
-        return text.str();
+    ProbeReport ProbeOf(int x, int y) const {
+        return Report(scene_, options_.Cw, options_.Ch, x, y, variant_, Decimals());
     }
     // The canvas pixel under screen pixel (Sx, Sy), PutPixel's mapping backwards.
     std::optional<std::pair<int, int>> CanvasPixel(int Sx, int Sy) const {
@@ -260,11 +258,17 @@ int WindowLoop::Run() {
         }
         if (event.kind == WindowEvent::mouse_move || event.kind == WindowEvent::click)
             mouse_ = CanvasPixel(event.Sx, event.Sy);
-        if (event.kind == WindowEvent::click && mouse_)
-            std::cout << ProbeText(mouse_->first, mouse_->second) << std::flush;
-        strip_.probe = mouse_ ? StripProbe(ProbeText(mouse_->first, mouse_->second))
-                              : std::vector<std::string>{"move the mouse over the picture to "
-                                                         "probe a pixel; click prints --probe"};
+        if (mouse_) {
+            const ProbeReport report = ProbeOf(mouse_->first, mouse_->second);
+            if (event.kind == WindowEvent::click) {
+                PrintProbe(std::cout, report);
+                std::cout << std::flush;
+            }
+            strip_.probe = StripProbe(report);
+        } else {
+            strip_.probe = {"move the mouse over the picture to probe a pixel; click prints "
+                            "--probe"};
+        }
         ShowStrip();
         last_strip = std::chrono::steady_clock::now();
     }

@@ -89,53 +89,39 @@ void Line(std::ostream& out, const std::string& name, const std::string& value) 
 }
 
 template <typename T>
-void PrintPixelProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, const PixelProbe<T>& p,
-                     const Variant& variant) {
-    const std::string discriminant_name = variant.quadratic == Quadratic::book
-                                              ? "  discriminant = b^2 - 4ac"
-                                              : "  discriminant = 4a(r^2 - <l, l>)";
-    Line(out, "variant", Name(variant));
-    Line(out, "C_w", std::to_string(Cw));
-    Line(out, "C_h", std::to_string(Ch));
-    Line(out, "C_x", std::to_string(p.Cx));
-    Line(out, "C_y", std::to_string(p.Cy));
-    Line(out, "S_x", std::to_string(p.Sx));
-    Line(out, "S_y", std::to_string(p.Sy));
-    Line(out, "V_w", Num(scene.Vw));
-    Line(out, "V_h", Num(scene.Vh));
-    Line(out, "d", Num(scene.d));
-    Line(out, "FOV_x = 2 atan(V_w / 2d), degrees", Num(FieldOfViewDegrees(scene.Vw, scene.d)));
-    Line(out, "FOV_y = 2 atan(V_h / 2d), degrees", Num(FieldOfViewDegrees(scene.Vh, scene.d)));
-    Line(out, "O", Num(p.O));
-    Line(out, "V_x = C_x * V_w / C_w", Num(p.V.x));
-    Line(out, "V_y = C_y * V_h / C_h", Num(p.V.y));
-    Line(out, "V_z = d", Num(p.V.z));
-    Line(out, "D = V - O", Num(p.D));
-    Line(out, "t_min", Num(p.t_min));
-    Line(out, "t_max", Num(p.t_max));
+ProbeReport PixelReport(const Scene& scene, int Cw, int Ch, const PixelProbe<T>& p,
+                        const Variant& variant) {
+    ProbeReport r;
+    r.variant = Name(variant);
+    r.Cw = Cw, r.Ch = Ch, r.Cx = p.Cx, r.Cy = p.Cy, r.Sx = p.Sx, r.Sy = p.Sy;
+    r.Vw = Num(scene.Vw), r.Vh = Num(scene.Vh), r.d = Num(scene.d);
+    r.fov_x = FieldOfViewDegrees(scene.Vw, scene.d);
+    r.fov_y = FieldOfViewDegrees(scene.Vh, scene.d);
+    r.O = Num(p.O);
+    r.Vx = Num(p.V.x), r.Vy = Num(p.V.y), r.Vz = Num(p.V.z);
+    r.D = Num(p.D);
+    r.t_min = Num(p.t_min), r.t_max = Num(p.t_max);
+    r.discriminant_name = variant.quadratic == Quadratic::book ? "discriminant = b^2 - 4ac"
+                                                               : "discriminant = 4a(r^2 - <l, l>)";
     for (std::size_t i = 0; i < p.spheres.size(); ++i) {
         const Sphere& sphere = scene.spheres[i];
         const SphereProbe<T>& s = p.spheres[i];
-        Line(out, "sphere", std::to_string(i));
-        Line(out, "  center C", Num(sphere.center));
-        Line(out, "  radius r", Num(sphere.radius));
-        Line(out, "  color", Num(sphere.color));
-        Line(out, "  CO = O - C", Num(s.quadratic.CO));
-        Line(out, "  a = <D, D>", Num(s.quadratic.a));
-        Line(out, "  b = 2<CO, D>", Num(s.quadratic.b));
-        Line(out, "  c = <CO, CO> - r^2", Num(s.quadratic.c));
-        Line(out, discriminant_name, Num(s.discriminant));
-        Line(out, "  t1", Num(s.t1));
-        Line(out, "  t1 in Table 2-1", TableRegion(s.t1));
-        Line(out, "  t1 in [t_min, t_max]", InRange(s.t1_in_range, s.t1_closer, std::isinf(s.t1)));
-        Line(out, "  t2", Num(s.t2));
-        Line(out, "  t2 in Table 2-1", TableRegion(s.t2));
-        Line(out, "  t2 in [t_min, t_max]", InRange(s.t2_in_range, s.t2_closer, std::isinf(s.t2)));
+        SphereReport& out = r.spheres.emplace_back();
+        out.center = Num(sphere.center), out.radius = Num(sphere.radius);
+        out.color = Num(sphere.color);
+        out.CO = Num(s.quadratic.CO);
+        out.a = Num(s.quadratic.a), out.b = Num(s.quadratic.b), out.c = Num(s.quadratic.c);
+        out.discriminant = Num(s.discriminant);
+        out.roots = {{"t1", Num(s.t1), TableRegion(s.t1),
+                      InRange(s.t1_in_range, s.t1_closer, std::isinf(s.t1))},
+                     {"t2", Num(s.t2), TableRegion(s.t2),
+                      InRange(s.t2_in_range, s.t2_closer, std::isinf(s.t2))}};
     }
-    Line(out, "closest_sphere",
-         p.closest_sphere < 0 ? "NULL (background)" : std::to_string(p.closest_sphere));
-    Line(out, "closest_t", Num(p.closest_t));
-    Line(out, "color", Num(p.color));
+    r.closest_sphere = p.closest_sphere;
+    r.closest_t_name = "closest_t";
+    r.closest_t = Num(p.closest_t);
+    r.color = p.color;
+    return r;
 }
 
 std::string Num(const mpq_class& q) {
@@ -180,8 +166,8 @@ long double ApproximateRoot(const mpq_class& a, const mpq_class& b, const mpq_cl
 }
 
 // --precision exact: the rays and coefficients as rationals, every decision exact.
-void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
-                     const SceneDecimals* decimals) {
+ProbeReport ExactReport(const Scene& scene, int Cw, int Ch, int x, int y,
+                        const SceneDecimals* decimals) {
     const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y, decimals);
     const ExactNumbers numbers = NumbersOf(scene, decimals);
     // Listing 2-3's and 2-5's lines in rationals, copied: "probe: exact V, a, b, c" checks them.
@@ -189,51 +175,40 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
     const mpq_class Vy = mpq_class(y) * numbers.Vh / Ch;
     const mpq_class Vz = numbers.d;
     const long double inf = std::numeric_limits<long double>::infinity();
-    Line(out, "variant", "exact");
-    Line(out, "C_w", std::to_string(Cw));
-    Line(out, "C_h", std::to_string(Ch));
-    Line(out, "C_x", std::to_string(x));
-    Line(out, "C_y", std::to_string(y));
-    Line(out, "S_x", std::to_string(ScreenX(Cw, x)));
-    Line(out, "S_y", std::to_string(ScreenY(Ch, y)));
-    Line(out, "V_w", Written(numbers.Vw, scene.Vw));
-    Line(out, "V_h", Written(numbers.Vh, scene.Vh));
-    Line(out, "d", Written(numbers.d, scene.d));
-    Line(out, "FOV_x = 2 atan(V_w / 2d), degrees", Num(FieldOfViewDegrees(scene.Vw, scene.d)));
-    Line(out, "FOV_y = 2 atan(V_h / 2d), degrees", Num(FieldOfViewDegrees(scene.Vh, scene.d)));
-    Line(out, "O", "(0, 0, 0)");
-    Line(out, "V_x = C_x * V_w / C_w", Num(Vx));
-    Line(out, "V_y = C_y * V_h / C_h", Num(Vy));
-    Line(out, "V_z = d", Num(Vz));
-    Line(out, "D = V - O", Num(Vx, Vy, Vz));
-    Line(out, "t_min", "1");
-    Line(out, "t_max", "inf");
+    ProbeReport r;
+    r.variant = "exact";
+    r.Cw = Cw, r.Ch = Ch, r.Cx = x, r.Cy = y, r.Sx = ScreenX(Cw, x), r.Sy = ScreenY(Ch, y);
+    r.Vw = Written(numbers.Vw, scene.Vw), r.Vh = Written(numbers.Vh, scene.Vh);
+    r.d = Written(numbers.d, scene.d);
+    r.fov_x = FieldOfViewDegrees(scene.Vw, scene.d);
+    r.fov_y = FieldOfViewDegrees(scene.Vh, scene.d);
+    r.O = "(0, 0, 0)";
+    r.Vx = Num(Vx), r.Vy = Num(Vy), r.Vz = Num(Vz);
+    r.D = Num(Vx, Vy, Vz);
+    r.t_min = "1", r.t_max = "inf";
+    r.discriminant_name = "discriminant = b^2 - 4ac";
     const mpq_class a = Vx * Vx + Vy * Vy + Vz * Vz;
     // Listing 2-4's choice copied in rationals: "its decisions make RenderExact's image" checks it.
     std::optional<ExactRoot> closest;
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& sphere = scene.spheres[i];
-        const auto& [Cx, Cy, Cz, r] = numbers.spheres[i];
+        const auto& [Cx, Cy, Cz, radius] = numbers.spheres[i];
         const mpq_class COx = -Cx, COy = -Cy, COz = -Cz;
         const mpq_class b = 2 * (COx * Vx + COy * Vy + COz * Vz);
-        const mpq_class c = COx * COx + COy * COy + COz * COz - r * r;
+        const mpq_class c = COx * COx + COy * COy + COz * COz - radius * radius;
         const mpq_class discriminant = b * b - 4 * a * c;
-        Line(out, "sphere", std::to_string(i));
-        Line(out, "  center C",
-             Triple(Written(Cx, sphere.center.x), Written(Cy, sphere.center.y),
-                    Written(Cz, sphere.center.z)));
-        Line(out, "  radius r", Written(r, sphere.radius));
-        Line(out, "  color", Num(sphere.color));
-        Line(out, "  CO = O - C", Num(COx, COy, COz));
-        Line(out, "  a = <D, D>", Num(a));
-        Line(out, "  b = 2<CO, D>", Num(b));
-        Line(out, "  c = <CO, CO> - r^2", Num(c));
-        Line(out, "  discriminant = b^2 - 4ac", Num(discriminant));
+        SphereReport& out = r.spheres.emplace_back();
+        out.center = Triple(Written(Cx, sphere.center.x), Written(Cy, sphere.center.y),
+                            Written(Cz, sphere.center.z));
+        out.radius = Written(radius, sphere.radius);
+        out.color = Num(sphere.color);
+        out.CO = Num(COx, COy, COz);
+        out.a = Num(a), out.b = Num(b), out.c = Num(c);
+        out.discriminant = Num(discriminant);
         const int sign = sgn(discriminant);
-        Line(out, "  roots",
-             sign < 0    ? "none, the ray misses"
-             : sign == 0 ? "one double root, tangent"
-                         : "two");
+        out.count = sign < 0    ? "none, the ray misses"
+                    : sign == 0 ? "one double root, tangent"
+                                : "two";
         if (sign < 0)
             continue;
         // Which roots are >= t_min = 1: the exact image's own decision, for this sphere alone.
@@ -252,20 +227,20 @@ void PrintExactProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int 
                                                           -closest->s, closest->disc) < 0);
             if (closer)
                 closest = root;
-            const std::string t = s > 0 ? "  t1" : "  t2";
-            Line(out, t + ", rounded",
-                 Num(in_range ? RoundToLongDouble(root)
-                              : ApproximateRoot(a, b, c, discriminant, s > 0)));
             // t = (beta + s sqrt(disc/4)) / a with a > 0: the signs of t and t - 1, exactly.
-            Line(out, t + " in Table 2-1",
-                 TableRegion(SignPlusSqrt(beta, s, quarter), SignPlusSqrt(beta - a, s, quarter)));
-            Line(out, t + " in [t_min, t_max]", InRange(in_range, closer, false));
+            out.roots.push_back(
+                {s > 0 ? "t1, rounded" : "t2, rounded",
+                 Num(in_range ? RoundToLongDouble(root)
+                              : ApproximateRoot(a, b, c, discriminant, s > 0)),
+                 TableRegion(SignPlusSqrt(beta, s, quarter), SignPlusSqrt(beta - a, s, quarter)),
+                 InRange(in_range, closer, false)});
         }
     }
-    Line(out, "closest_sphere",
-         trace.sphere < 0 ? "NULL (background)" : std::to_string(trace.sphere));
-    Line(out, "closest_t, rounded", Num(trace.sphere < 0 ? inf : trace.t));
-    Line(out, "color", Num(trace.color));
+    r.closest_sphere = trace.sphere;
+    r.closest_t_name = "closest_t, rounded";
+    r.closest_t = Num(trace.sphere < 0 ? inf : trace.t);
+    r.color = trace.color;
+    return r;
 }
 
 } // namespace
@@ -322,15 +297,65 @@ std::string ProbeSummary(const ProbeResult& r, const Variant& variant) {
     return text + "sphere " + std::to_string(r.sphere) + ", t = " + t;
 }
 
+ProbeReport Report(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
+                   const SceneDecimals* decimals) {
+    CheckProbeCoordinates(Cw, Ch, x, y);
+    if (variant.precision == Precision::exact)
+        return ExactReport(scene, Cw, Ch, x, y, decimals);
+    return WithFormula(variant, [&]<typename T, typename Formula>() {
+        return PixelReport(scene, Cw, Ch, ProbePixel<T, Formula>(scene, Cw, Ch, x, y), variant);
+    });
+}
+
+void PrintProbe(std::ostream& out, const ProbeReport& r) {
+    Line(out, "variant", r.variant);
+    Line(out, "C_w", std::to_string(r.Cw));
+    Line(out, "C_h", std::to_string(r.Ch));
+    Line(out, "C_x", std::to_string(r.Cx));
+    Line(out, "C_y", std::to_string(r.Cy));
+    Line(out, "S_x", std::to_string(r.Sx));
+    Line(out, "S_y", std::to_string(r.Sy));
+    Line(out, "V_w", r.Vw);
+    Line(out, "V_h", r.Vh);
+    Line(out, "d", r.d);
+    Line(out, "FOV_x = 2 atan(V_w / 2d), degrees", Num(r.fov_x));
+    Line(out, "FOV_y = 2 atan(V_h / 2d), degrees", Num(r.fov_y));
+    Line(out, "O", r.O);
+    Line(out, "V_x = C_x * V_w / C_w", r.Vx);
+    Line(out, "V_y = C_y * V_h / C_h", r.Vy);
+    Line(out, "V_z = d", r.Vz);
+    Line(out, "D = V - O", r.D);
+    Line(out, "t_min", r.t_min);
+    Line(out, "t_max", r.t_max);
+    for (std::size_t i = 0; i < r.spheres.size(); ++i) {
+        const SphereReport& s = r.spheres[i];
+        Line(out, "sphere", std::to_string(i));
+        Line(out, "  center C", s.center);
+        Line(out, "  radius r", s.radius);
+        Line(out, "  color", s.color);
+        Line(out, "  CO = O - C", s.CO);
+        Line(out, "  a = <D, D>", s.a);
+        Line(out, "  b = 2<CO, D>", s.b);
+        Line(out, "  c = <CO, CO> - r^2", s.c);
+        Line(out, "  " + r.discriminant_name, s.discriminant);
+        if (!s.count.empty())
+            Line(out, "  roots", s.count);
+        for (const RootReport& root : s.roots) {
+            const std::string t = "  " + root.name.substr(0, 2);
+            Line(out, "  " + root.name, root.value);
+            Line(out, t + " in Table 2-1", root.region);
+            Line(out, t + " in [t_min, t_max]", root.in_range);
+        }
+    }
+    Line(out, "closest_sphere",
+         r.closest_sphere < 0 ? "NULL (background)" : std::to_string(r.closest_sphere));
+    Line(out, r.closest_t_name, r.closest_t);
+    Line(out, "color", Num(r.color));
+}
+
 void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
                 const Variant& variant, const SceneDecimals* decimals) {
-    if (variant.precision == Precision::exact) {
-        CheckProbeCoordinates(Cw, Ch, x, y);
-        return PrintExactProbe(out, scene, Cw, Ch, x, y, decimals);
-    }
-    WithFormula(variant, [&]<typename T, typename Formula>() {
-        PrintPixelProbe(out, scene, Cw, Ch, ProbePixel<T, Formula>(scene, Cw, Ch, x, y), variant);
-    });
+    PrintProbe(out, Report(scene, Cw, Ch, x, y, variant, decimals));
 }
 
 } // namespace cgfs

@@ -127,6 +127,43 @@ ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Varian
 // t with the digits that round-trip in the variant's precision.
 std::string ProbeSummary(const ProbeResult& result, const Variant& variant);
 
+// A root as the probe reports it: its value, its region of Table 2-1, and Listing 2-4's test.
+struct RootReport {
+    std::string name; // "t1", "t2"; "t1, rounded" under exact
+    std::string value, region, in_range;
+};
+
+// Listing 2-5's values for one sphere as the probe prints them, in the variant's own
+// digits (rationals under exact).
+struct SphereReport {
+    std::string center, radius, color, CO, a, b, c, discriminant;
+    std::string count;             // exact only: how many roots ("two", ...)
+    std::vector<RootReport> roots; // t1, t2; none under exact when the ray misses
+};
+
+// Every value --probe prints for one pixel, which the probe's text and the window's
+// strip both read.
+struct ProbeReport {
+    std::string variant;
+    int Cw = 0, Ch = 0, Cx = 0, Cy = 0, Sx = 0, Sy = 0;
+    std::string Vw, Vh, d;
+    double fov_x = 0, fov_y = 0; // degrees
+    std::string O, Vx, Vy, Vz, D, t_min, t_max;
+    std::string discriminant_name; // "discriminant = b^2 - 4ac", or the stable form
+    std::vector<SphereReport> spheres;
+    int closest_sphere = -1; // -1 for NULL, the background
+    std::string closest_t_name, closest_t;
+    Color color;
+};
+
+// The report of canvas pixel (x, y) of a Cw x Ch canvas, in the variant's arithmetic;
+// throws PixelOffCanvas off the canvas. exact takes the scene as `decimals` write it.
+ProbeReport Report(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
+                   const SceneDecimals* decimals = nullptr);
+
+// The report as --probe prints it: one named value a line, the values in one column.
+void PrintProbe(std::ostream& out, const ProbeReport& report);
+
 // Prints the probe of canvas pixel (x, y) (the book's centered coordinates)
 // of a Cw x Ch canvas, computed with the variant's arithmetic; one named value
 // a line. Throws PixelOffCanvas, before printing anything, when (x, y) is off the canvas.
