@@ -90,6 +90,14 @@ TEST_CASE("window strip") {
         CHECK(lines[3] == "keys: V view  P precision  F formula  R reload  S save  Q quit");
         s.error = "s.scene:3:1: error: unknown key 'x'";
         CHECK(StripLines(s)[2] == s.error);
+        // What a key did shows after the legend; before the first picture, no numbers.
+        s.notice = "S: saved chapter02_basic-1.png";
+        CHECK(StripLines(s)[2] == s.notice);
+        CHECK(StripLines(s)[3] == s.error);
+        s.shown = false;
+        CHECK(StripLines(s)[0] == "Figure 2-10 | nothing shown yet");
+        CHECK(StripLines(s).back() ==
+              "keys: V view  P precision  F formula  R reload  S save  Q quit");
     }
 }
 

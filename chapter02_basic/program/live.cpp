@@ -44,10 +44,15 @@ std::string WindowTitle(const Variant& variant, double render_ms) {
 
 std::vector<std::string> StripLines(const StripState& s) {
     const double mrays = s.render_ms > 0 ? s.rays / (s.render_ms * 1000) : 0;
-    std::vector<std::string> lines = {s.scene_name + " | " + Name(s.variant) + " | view " +
-                                          Name(s.view) + " | " + Fixed(s.render_ms, 1) + " ms, " +
-                                          Fixed(mrays, 1) + " Mrays/s",
-                                      Legend(s.view, s.stats)};
+    // The first line and the legend describe the picture shown, not the render in flight.
+    std::vector<std::string> lines =
+        s.shown ? std::vector<std::string>{s.scene_name + " | " + Name(s.variant) + " | view " +
+                                               Name(s.view) + " | " + Fixed(s.render_ms, 1) +
+                                               " ms, " + Fixed(mrays, 1) + " Mrays/s",
+                                           Legend(s.view, s.stats)}
+                : std::vector<std::string>{s.scene_name + " | nothing shown yet"};
+    if (!s.notice.empty())
+        lines.push_back(s.notice);
     if (!s.error.empty())
         lines.push_back(s.error);
     lines.insert(lines.end(), s.probe.begin(), s.probe.end());

@@ -35,6 +35,8 @@ struct StripState {
     long rays = 0;                  // Cw * Ch
     std::vector<std::string> probe; // StripProbe's lines for the pixel under the mouse
     std::string error;              // the last reload's error, if it failed
+    bool shown = true;              // false until the first render is on the screen
+    std::string notice;             // what the last key did, or why it did nothing
 };
 std::vector<std::string> StripLines(const StripState& state);
 

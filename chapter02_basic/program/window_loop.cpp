@@ -44,6 +44,7 @@ class WindowLoop {
                 ? PrintableName(std::filesystem::path(*options.scene_path).filename().string())
                 : "Figure 2-10";
         strip_.rays = static_cast<long>(options.Cw) * options.Ch;
+        strip_.shown = false;
         if (options.scene_path) {
             watch_.emplace(*options.scene_path);
             // The decimals as written, for --precision exact, read with the scene they belong
@@ -69,6 +70,12 @@ class WindowLoop {
     void FinishRender();
     void Reload();
     void ShowStrip();
+    // Shows what a key did, or why it did nothing, in the strip for a few seconds.
+    void Notice(const std::string& text) {
+        strip_.notice = text;
+        notice_until_ = std::chrono::steady_clock::now() + std::chrono::seconds(4);
+        ShowStrip();
+    }
     ProbeReport ProbeOf(int x, int y) const {
         return Report(scene_, options_.Cw, options_.Ch, x, y, variant_, Decimals());
     }
@@ -104,6 +111,7 @@ class WindowLoop {
     std::exception_ptr render_error_;
     double render_ms_ = 0; // the render's own time, start to last pixel; read after the join
     bool rendering_ = false, shown_ = false;
+    std::chrono::steady_clock::time_point notice_until_;
 };
 
 void WindowLoop::StartRender() {
@@ -156,6 +164,7 @@ void WindowLoop::FinishRender() {
     strip_.view = next_view_;
     window_.Show(canvas_);
     shown_ = true;
+    strip_.shown = true;
     window_.SetTitle(WindowTitle(next_variant_, strip_.render_ms));
     std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_) << " in "
               << strip_.render_ms << " ms" << std::endl;
@@ -164,8 +173,9 @@ void WindowLoop::FinishRender() {
 void WindowLoop::ShowStrip() {
     std::vector<std::string> lines = StripLines(strip_);
     if (rendering_) {
-        char line[96];
-        std::snprintf(line, sizeof line, "rendering %s, %s: %.0f%% (a key cancels it)",
+        char line[160];
+        std::snprintf(line, sizeof line,
+                      "rendering %s, %s: %.0f%% (V, P, F start another; Q quits)",
                       Name(variant_).c_str(), Name(view_).c_str(), 100 * progress_.load());
         lines.insert(lines.begin() + 1, line);
         window_.SetTitle(WindowTitle(variant_, 0) + " | rendering " +
@@ -212,17 +222,21 @@ int WindowLoop::Run() {
             if (rendering_ && !shown_) {
                 std::cerr << "chapter02_basic: nothing to save until the first render ends"
                           << std::endl;
+                Notice("S: nothing to save until the first render ends");
             } else if (rendering_) {
                 std::cerr << "chapter02_basic: the picture is being rendered again; S saves "
                              "once it is shown"
                           << std::endl;
+                Notice("S: the picture is being rendered again; S saves once it is shown");
             } else {
                 const std::string name = NextScreenshotName();
                 try {
                     WriteImage(name, canvas_);
                     std::cout << "saved " << name << std::endl;
+                    Notice("S: saved " + name);
                 } catch (const ImageFileError& e) {
                     std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
+                    Notice(std::string("S: not saved: ") + e.what());
                 }
             }
         }
@@ -235,12 +249,26 @@ int WindowLoop::Run() {
                 variant_ = next_variant;
                 view_ = next_view;
                 StartRender(); // cancels the render in flight, if any
+            } else if (event.key == 'f') {
+                Notice("F: exact has no formula to switch; P changes the precision");
+            } else if (event.key == 'p') {
+                Notice("P: no other precision holds this scene's numbers");
             }
         }
-        if (key && event.key == 'r')
-            Reload();
+        if (key && event.key == 'r') {
+            if (options_.scene_path) {
+                Reload();
+                if (strip_.error.empty())
+                    Notice("R: reloaded " + strip_.scene_name);
+            } else
+                Notice("R: the built-in Figure 2-10 scene has no file to reload");
+        }
         if (event.kind == WindowEvent::timeout) {
             const auto now = std::chrono::steady_clock::now();
+            if (!strip_.notice.empty() && now > notice_until_) {
+                strip_.notice.clear();
+                ShowStrip();
+            }
             const bool changed = watch_ && watch_->Poll();
             if (changed)
                 Reload();
