@@ -1,5 +1,7 @@
 #include "common/window.h"
 
+#include "common/wrap.h"
+
 #include <SDL.h>
 #include <SDL_ttf.h>
 
@@ -52,40 +54,6 @@ int QuietSDLInit() {
     if (saved >= 0)
         ::close(saved);
     return status;
-}
-
-// Words that fit `width` pixels a line; a word longer than a line is cut by characters.
-std::vector<std::string> Wrap(TTF_Font* font, const std::string& text, int width) {
-    auto fits = [&](const std::string& s) {
-        int w = 0, h = 0;
-        return TTF_SizeUTF8(font, s.c_str(), &w, &h) == 0 && w <= width;
-    };
-    std::vector<std::string> lines;
-    std::string line;
-    std::size_t at = 0;
-    while (at <= text.size()) {
-        const std::size_t space = std::min(text.find(' ', at), text.size());
-        const std::string word = text.substr(at, space - at);
-        const std::string joined = line.empty() ? word : line + " " + word;
-        if (fits(joined)) {
-            line = joined;
-        } else {
-            if (!line.empty())
-                lines.push_back(line);
-            line = word;
-            while (line.size() > 1 && !fits(line)) {
-                std::size_t cut = line.size() - 1;
-                while (cut > 1 && !fits(line.substr(0, cut)))
-                    --cut;
-                lines.push_back(line.substr(0, cut));
-                line = line.substr(cut);
-            }
-        }
-        at = space + 1;
-    }
-    if (!line.empty())
-        lines.push_back(line);
-    return lines;
 }
 
 } // namespace
@@ -152,11 +120,19 @@ void Window::SetStatus(const std::vector<std::string>& lines) {
         SDL_FillRect(surface, &side, SDL_MapRGB(surface->format, 32, 34, 40));
     }
     const int margin = 6, line_height = TTF_FontLineSkip(impl_->font);
+    // The font is monospace: one glyph's advance gives the characters a line holds.
+    int advance = 0;
+    if (TTF_GlyphMetrics(impl_->font, 'M', nullptr, nullptr, nullptr, nullptr, &advance) != 0 ||
+        advance <= 0)
+        advance = 8;
+    const std::size_t columns =
+        static_cast<std::size_t>(std::max(1, (impl_->width - 2 * margin) / advance));
     int y = impl_->Ch + margin;
-    for (const std::string& text : lines)
-        for (const std::string& line : Wrap(impl_->font, text, impl_->width - 2 * margin)) {
-            if (y + line_height > impl_->Ch + impl_->strip)
-                break;
+    for (const std::string& text : lines) {
+        const int room = (impl_->Ch + impl_->strip - y) / line_height;
+        if (room <= 0)
+            break;
+        for (const std::string& line : WrapText(text, columns, static_cast<std::size_t>(room))) {
             SDL_Surface* rendered =
                 TTF_RenderUTF8_Blended(impl_->font, line.c_str(), SDL_Color{230, 230, 230, 255});
             if (rendered) {
@@ -166,6 +142,7 @@ void Window::SetStatus(const std::vector<std::string>& lines) {
             }
             y += line_height;
         }
+    }
     impl_->Present();
 }
 

@@ -68,6 +68,13 @@ TEST_CASE("window strip") {
         CHECK(exact[0] == "C = (0, -150)  V = (0, -1/4, 1)  FOV 53.13 x 53.13 degrees");
         CHECK(exact[1] == "sphere 0: a = 17/16  b = -13/2  c = 9  discriminant = 4");
     }
+    SUBCASE("a long number keeps its ends and says its length") {
+        ProbeReport r = Report(scene, 600, 600, 0, -150, Variant{});
+        r.spheres[0].a = std::string(1000, '1') + "/" + std::string(1000, '3');
+        const auto lines = StripProbe(r);
+        CHECK(lines[1] == "sphere 0: a = 1111111111111111...(2001 characters)...33333333  b = "
+                          "-6.5  c = 9  discriminant = 4");
+    }
     SUBCASE("the probe of a miss: the background") {
         const auto lines = StripProbe(ProbeOf(scene, -300, 299, Variant{}));
         REQUIRE(lines.size() == 2);

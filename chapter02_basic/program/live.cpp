@@ -60,11 +60,27 @@ std::vector<std::string> StripLines(const StripState& s) {
     return lines;
 }
 
+// A value the strip can show on a line or two: a long one (a rational of a scene with
+// many digits) keeps its ends and says how long it is; --probe prints it whole.
+std::string Shortened(const std::string& value) {
+    constexpr std::size_t kMost = 40;
+    if (value.size() <= kMost)
+        return value;
+    std::string s = value.substr(0, 16);
+    s.append("...(").append(std::to_string(value.size())).append(" characters)...");
+    return s.append(value.substr(value.size() - 8));
+}
+
 std::vector<std::string> StripProbe(const ProbeReport& r) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + string.
     std::string where = "C = (";
     where.append(std::to_string(r.Cx)).append(", ").append(std::to_string(r.Cy));
-    where.append(")  V = (").append(r.Vx).append(", ").append(r.Vy).append(", ").append(r.Vz);
+    where.append(")  V = (")
+        .append(Shortened(r.Vx))
+        .append(", ")
+        .append(Shortened(r.Vy))
+        .append(", ")
+        .append(Shortened(r.Vz));
     where.append(")  FOV ").append(Fixed(r.fov_x, 2)).append(" x ").append(Fixed(r.fov_y, 2));
     where.append(" degrees");
     std::string color = "(";
@@ -77,13 +93,15 @@ std::vector<std::string> StripProbe(const ProbeReport& r) {
     }
     const SphereReport& s = r.spheres[static_cast<std::size_t>(r.closest_sphere)];
     std::string sphere = "sphere ";
-    sphere.append(std::to_string(r.closest_sphere)).append(": a = ").append(s.a);
-    sphere.append("  b = ").append(s.b).append("  c = ").append(s.c);
-    sphere.append("  discriminant = ").append(s.discriminant);
+    sphere.append(std::to_string(r.closest_sphere)).append(": a = ").append(Shortened(s.a));
+    sphere.append("  b = ").append(Shortened(s.b)).append("  c = ").append(Shortened(s.c));
+    sphere.append("  discriminant = ").append(Shortened(s.discriminant));
     lines.push_back(sphere);
     // A chosen sphere has both roots (a hit has a discriminant >= 0).
     std::string roots = "t1 = ";
-    roots.append(s.roots.at(0).value).append("  t2 = ").append(s.roots.at(1).value);
+    roots.append(Shortened(s.roots.at(0).value))
+        .append("  t2 = ")
+        .append(Shortened(s.roots.at(1).value));
     roots.append("  color ").append(color);
     lines.push_back(roots);
     return lines;
