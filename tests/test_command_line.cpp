@@ -125,6 +125,9 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
          "-o '" + (dir / ".png").string() + "': the file's name is empty before its extension"},
         {{"-o", ".PPM"}, "-o '.PPM': the file's name is empty before its extension"},
         {{"-o"}, "option '-o' needs a value"},
+        {{"-", "-o", out},
+         "'-': a scene is read from a file, not standard input; give the file's "
+         "name"},
         {{"--frobnicate", "-o", out}, "unknown option '--frobnicate'"},
         {{"-x", "-o", out}, "unknown option '-x'"},
         {{"--precision", "exact", "--quadratic", "stable", "-o", out},
@@ -195,6 +198,12 @@ TEST_CASE("command line: scene errors exit 2 with the parser's message and write
         {"nul.scene", std::string("viewport_size\0", 14),
          ":1:14: error: the file holds a NUL byte; a scene is text"},
         {"latin1.scene", "# caf\xE9\n", ":1:6: error: the file is not valid UTF-8 here"},
+        {"utf16.scene", std::string("\xFF\xFEv\0i\0e\0", 8),
+         ": error: the file looks like UTF-16; a scene file is UTF-8 text (save it as UTF-8, or "
+         "convert it: iconv -f UTF-16 -t UTF-8)"},
+        {"utf16-no-mark.scene", std::string("v\0i\0e\0w\0", 8),
+         ": error: the file looks like UTF-16; a scene file is UTF-8 text (save it as UTF-8, or "
+         "convert it: iconv -f UTF-16 -t UTF-8)"},
         {"big.scene", std::string(kMaxSceneFileBytes + 10, '\n'),
          ": error: the file is larger than 1 MiB (1048586 bytes); a scene file holds at most "
          "1048576 bytes"},

@@ -67,12 +67,16 @@ sed -n '/^variant /,/^color /p' out.txt >clicked.txt
 diff probe.txt clicked.txt >/dev/null || fail "the click printed: $(cat clicked.txt)"
 echo "a click at screen (300, 449) prints --probe 0,-150"
 
+# A symlink that loops on itself takes the first name: S neither follows it nor stops.
+ln -s chapter02_basic-1.png chapter02_basic-1.png
 xdotool windowfocus --sync "$wid"
 xdotool key s
-for _ in $(seq 50); do grep -q "saved chapter02_basic-1.png" out.txt && break; sleep 0.1; done
-grep -q "saved chapter02_basic-1.png" out.txt || fail "S did not save: $(cat out.txt err.txt)"
-[ "$(compare -metric AE expected.png chapter02_basic-1.png null: 2>&1)" = 0 ] || fail "saved image differs"
-echo "S saved chapter02_basic-1.png, equal to the render"
+for _ in $(seq 50); do grep -q "saved chapter02_basic-2.png" out.txt && break; sleep 0.1; done
+grep -q "saved chapter02_basic-2.png" out.txt || fail "S did not save: $(cat out.txt err.txt)"
+[ "$(compare -metric AE expected.png chapter02_basic-2.png null: 2>&1)" = 0 ] || fail "saved image differs"
+[ -L chapter02_basic-1.png ] || fail "S wrote through the symlink chapter02_basic-1.png"
+kill -0 "$pid" || fail "S beside a looping symlink ended the program"
+echo "S saved chapter02_basic-2.png, equal to the render, past a looping symlink"
 
 # V cycles the views; each canvas is that view's -o render, and S saves the view.
 for view in viewport discriminant depth regions error image; do

@@ -170,6 +170,9 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
         } else if (options.scene_path) {
             throw UsageError("more than one scene file: '" + PrintableName(*options.scene_path) +
                              "' and '" + PrintableName(arg) + "'");
+        } else if (arg == "-") {
+            throw UsageError("'-': a scene is read from a file, not standard input; give the "
+                             "file's name");
         } else {
             options.scene_path = arg;
         }

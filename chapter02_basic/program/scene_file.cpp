@@ -503,6 +503,15 @@ void CheckText(std::string_view text, const std::string& filename) {
     if (text.empty())
         throw SceneError(prefix + "the file is empty; a scene needs at least viewport_size "
                                   "and projection_plane_d");
+    // UTF-16 (as Windows editors save "Unicode"): a byte-order mark, or NULs between ASCII.
+    const bool bom16 = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
+                                            (text[0] == '\xFE' && text[1] == '\xFF'));
+    const bool ascii16 =
+        text.size() >= 4 && ((text[0] != '\0' && text[1] == '\0' && text[3] == '\0') ||
+                             (text[0] == '\0' && text[1] != '\0' && text[2] == '\0'));
+    if (bom16 || ascii16)
+        throw SceneError(prefix + "the file looks like UTF-16; a scene file is UTF-8 text (save "
+                                  "it as UTF-8, or convert it: iconv -f UTF-16 -t UTF-8)");
     int line = 1;
     std::size_t line_start = 0;
     for (std::size_t i = 0; i < text.size();) {

@@ -24,11 +24,14 @@ namespace cgfs {
 
 namespace {
 
-// The first chapter02_basic-N.png that does not exist yet, in the working folder.
+// The first chapter02_basic-N.png that is no file at all yet, in the working folder: a
+// symlink, even a dangling or looping one, is taken, so a save never writes through one.
 std::string NextScreenshotName() {
     for (int n = 1;; ++n) {
         std::string name = "chapter02_basic-" + std::to_string(n) + ".png";
-        if (!std::filesystem::exists(name))
+        std::error_code error;
+        if (std::filesystem::symlink_status(name, error).type() ==
+            std::filesystem::file_type::not_found)
             return name;
     }
 }
@@ -234,7 +237,7 @@ int WindowLoop::Run() {
                     WriteImage(name, canvas_);
                     std::cout << "saved " << name << std::endl;
                     Notice("S: saved " + name);
-                } catch (const ImageFileError& e) {
+                } catch (const std::exception& e) { // a failed save keeps the window open
                     std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
                     Notice(std::string("S: not saved: ") + e.what());
                 }
