@@ -882,7 +882,7 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
        << ". Each image is compared pixel for pixel with the exact image of the same size "
           "(`--precision exact`: every decision of Listing 2-4 mathematically true for the "
           "scene as written, its decimals taken exactly, not the doubles they round to). "
-          "tests/test_accuracy_doc.cpp re-renders every count below and fails when one no "
+          "tests/docs/test_accuracy_doc.cpp re-renders every count below and fails when one no "
           "longer matches.\n\n"
           "A differing pixel has one of two causes. It is **input rounding** when the exact "
           "image of the numbers the variant computes with (the parser's doubles; for float, "

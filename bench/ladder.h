@@ -1,6 +1,6 @@
 #pragma once
 // The steps of docs/performance.md's ladder, from Listing 2-2 in double to the fastest exact
-// image, each a render of its own; the benchmark times them and tests/test_performance_doc.cpp
+// image, each a render of its own; the benchmark times them and tests/docs/test_performance_doc.cpp
 // re-renders the page's image claims with the same steps.
 
 #include "chapter02_basic/exact/decimal.h"

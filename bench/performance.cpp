@@ -606,7 +606,7 @@ std::string Markdown(const Results& r, const Options& options) {
           "core, then the exact image of [exact.md](exact.md), made fast step by step as "
           "[fast_exact.md](fast_exact.md) explains and proves. Every step renders the same "
           "image as its reference, pixel for pixel (\"The images are the same\", below, "
-          "checked by `tests/test_performance_doc.cpp`).\n\n"
+          "checked by `tests/docs/test_performance_doc.cpp`).\n\n"
        << "Measured in one run of `bench/performance` (" << options.reps
        << " timed runs of each, after one warm-up, the contenders taking turns; medians) on "
        << r.machine.cpu << " (" << r.machine.logical_cpus << " hardware threads), built by "

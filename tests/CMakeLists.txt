@@ -1,12 +1,24 @@
 include(doctest)
 
-# Every test_*.cpp here; a TEST_SUITE("slow") case gets the label "slow" (for
-# `ctest -LE slow` while working). The sanitizer pass runs every case but the
-# cross-checks against the unfiltered exact image (their names say "unfiltered").
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The doctest cases, in folders that mirror the sources; a TEST_SUITE("slow") case gets
+# the label "slow" (for `ctest -LE slow` while working). The sanitizer pass runs every case
+# but the cross-checks against the unfiltered exact image (their names say "unfiltered").
+set(test_sources
+  test_layers.cpp
+  book/test_equations.cpp book/test_golden.cpp book/test_put_pixel.cpp book/test_trace_ray.cpp
+  arithmetic/test_stable.cpp
+  parallel/test_parallel_render.cpp
+  exact/test_decimal_exact.cpp exact/test_exact.cpp exact/test_exact_cost.cpp
+  exact/test_exact_fast.cpp exact/test_exact_views.cpp exact/test_extreme_scenes.cpp
+  variants/test_precision.cpp variants/test_probe.cpp variants/test_views.cpp
+  diagrams/test_diagram.cpp
+  program/test_command_line.cpp program/test_live.cpp program/test_scene_file.cpp
+  common/test_image_file.cpp common/test_wrap.cpp
+  docs/test_accuracy_doc.cpp docs/test_docs_map.cpp docs/test_docs_pictures.cpp
+  docs/test_docs_text.cpp docs/test_performance_doc.cpp)
 if(CGFS_TSAN)
   # Under ThreadSanitizer only the threaded tests, in a binary of their own.
-  add_executable(chapter02_thread_tests main.cpp test_parallel_render.cpp)
+  add_executable(chapter02_thread_tests main.cpp parallel/test_parallel_render.cpp)
   target_link_libraries(chapter02_thread_tests PRIVATE cgfs_program doctest::doctest)
   target_compile_definitions(chapter02_thread_tests PRIVATE CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   doctest_discover_tests(chapter02_thread_tests)
@@ -26,7 +38,7 @@ if(CGFS_SANITIZE)
 endif()
 
 # The real binary in a real X server: the window must show the canvas.
-add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh ${program_args})
+add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/window_test.sh ${program_args})
 set_tests_properties(window PROPERTIES TIMEOUT 180)
 if(CGFS_SANITIZE)
   # SDL's X11, GL and D-Bus libraries keep allocations until exit that LeakSanitizer
@@ -38,13 +50,13 @@ endif()
 # An edit of each listing shows in -o on any thread count, in --view image and in the
 # window: the program runs the listings themselves (a copy of the sources, rebuilt).
 if(NOT CGFS_SANITIZE)
-  add_test(NAME listings_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/listings_run_test.sh
+  add_test(NAME listings_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/listings_run_test.sh
     ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
   set_tests_properties(listings_run PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 
 # Signals, limits, existing files and memory, against the real binary.
-add_test(NAME signals_and_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh ${program_args})
+add_test(NAME signals_and_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/signals_test.sh ${program_args})
 set_tests_properties(signals_and_limits PROPERTIES TIMEOUT 300)
 
 # The code follows .clang-format.

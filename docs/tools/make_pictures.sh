@@ -24,4 +24,4 @@ while read -r file args; do
     fi
     echo "docs/images/$file"
 done <docs/tools/pictures.txt
-tests/window_screenshot.sh "$bin" docs/images/window.png 0,-150
+tests/system/window_screenshot.sh "$bin" docs/images/window.png 0,-150

@@ -4,7 +4,7 @@
 # #Lfirst-Llast), and each block under "<!-- chapter02_basic ARGS -->" becomes
 # what that command prints now ("| lines A-B" keeps lines A to B of it):
 #   docs/tools/update_walk.sh build/default/chapter02_basic/chapter02_basic
-# tests/test_docs_map.cpp fails whenever either has gone stale.
+# tests/docs/test_docs_map.cpp fails whenever either has gone stale.
 set -euo pipefail
 bin=$(realpath "$1")
 cd "$(dirname "$0")/../.."

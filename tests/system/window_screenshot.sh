@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Makes a screenshot of the chapter02_basic window, frame and strip included, in
 # a virtual X server with a window manager:
-#   tests/window_screenshot.sh BIN OUT.png X,Y [ARGS...]
+#   tests/system/window_screenshot.sh BIN OUT.png X,Y [ARGS...]
 # moves the mouse over canvas pixel (X, Y) so that the strip shows its probe.
 # docs/images/window.png is made by:
-#   tests/window_screenshot.sh build/default/chapter02_basic/chapter02_basic docs/images/window.png 0,-150
+#   tests/system/window_screenshot.sh build/default/chapter02_basic/chapter02_basic docs/images/window.png 0,-150
 set -euo pipefail
 bin=$(realpath "$1")
 out=$(realpath -m "$2")

@@ -3,7 +3,7 @@
 # sources, edits each of Listings 2-2 to 2-5 in turn, rebuilds the program, and checks
 # that every path shows each edit: -o on 1, 2 and 3 threads, --view image, and the
 # window (in Xvfb). Each edit must change the image, and every path must agree.
-#   tests/listings_run_test.sh SOURCE_DIR [CXX_COMPILER]
+#   tests/system/listings_run_test.sh SOURCE_DIR [CXX_COMPILER]
 set -euo pipefail
 src=$(realpath "$1")
 compiler=${2:-c++}
@@ -56,7 +56,7 @@ check_paths() {
 }
 
 check_paths 0 "" "the listings as printed"
-[ "$(compare -metric AE "$here/golden/fig2_11_600x600.png" step0_t1.png null: 2>&1)" = 0 ] ||
+[ "$(compare -metric AE "$here/../data/golden/fig2_11_600x600.png" step0_t1.png null: 2>&1)" = 0 ] ||
     fail "the unedited copy does not render Figure 2-11"
 
 edit render.h '            canvas.PutPixel(x, y, color);' \

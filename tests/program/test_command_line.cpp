@@ -444,7 +444,7 @@ TEST_CASE("command line: figure_2_10.scene renders like the built-in scene") {
     CHECK(a.Cw() == 600);
     CHECK(a.Ch() == 600);
     CHECK(a.Pixels() == b.Pixels());
-    CHECK(a.Pixels() == ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png").Pixels());
+    CHECK(a.Pixels() == ReadPNG(CGFS_SOURCE_DIR "/tests/data/golden/fig2_11_600x600.png").Pixels());
 }
 
 TEST_CASE("command line: text that cannot be written exits 1") {

@@ -9,7 +9,7 @@ using namespace cgfs;
 
 TEST_CASE("Figure 2-11 golden image") {
     // Made by an independent implementation, checked pixel for pixel against the book's figure.
-    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png");
+    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/data/golden/fig2_11_600x600.png");
     REQUIRE(golden.Cw() == 600);
     REQUIRE(golden.Ch() == 600);
 

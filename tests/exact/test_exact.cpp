@@ -93,7 +93,7 @@ Scene Ground() { // a giant sphere as ground just under the camera, small sphere
     return With({{{0, -R - 1, 0}, R, kGreen}, {{0, 0, 4}, 1, kRed}, {{2, -0.5, 6}, 0.5, kBlue}});
 }
 
-// The scenes that defeat the double filter (tests/scenes/ holds larger ones): n spheres
+// The scenes that defeat the double filter (tests/data/scenes/ holds larger ones): n spheres
 // sharing a center, radii one ulp apart upward or downward from r.
 Scene Concentric(int n, Vec3<double> center, double r, bool up, double V = 1, double d = 1) {
     Scene scene = With({}, V, V, d);
@@ -127,7 +127,7 @@ Scene NearPlane(int n, Vec3<double> center, double r, int at, double d = 1) {
     return scene;
 }
 
-// The kinds of tests/scenes/ with few spheres, at the sizes the cross-checks afford.
+// The kinds of tests/data/scenes/ with few spheres, at the sizes the cross-checks afford.
 std::vector<Scene> SmallAdversarialScenes() {
     const double R = 1e15, R2 = 0x1.1p48, R3 = 7.0000000000000125e14;
     return {Concentric(200, {0, 0, 3}, 1, true),
@@ -432,7 +432,7 @@ TEST_CASE("exact: the filter decides almost every pixel of the Figure 2-10 scene
     // On this scene the book's double is right everywhere: the exact image is Figure 2-11.
     Render<double>(scene, book);
     CHECK(DifferingPixels(exact, book) == 0);
-    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png");
+    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/data/golden/fig2_11_600x600.png");
     CHECK(DifferingPixels(exact, golden) == 0);
 }
 
@@ -609,7 +609,7 @@ TEST_CASE("exact: filtered equals unfiltered on small scenes that defeat the dou
 }
 
 TEST_SUITE("slow") {
-    TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes of tests/scenes") {
+    TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes of tests/data/scenes") {
         // 10000 spheres one ulp apart, full mantissas, a sphere almost the projection plane
         // among spheres behind the camera: 17 x 13, every pixel against pure GMP.
         for (const char* name :
@@ -618,7 +618,7 @@ TEST_SUITE("slow") {
               "near_plane_10000", "near_plane_5000_last", "near_plane_2000_inside"}) {
             CAPTURE(name);
             const Scene scene =
-                LoadSceneFile(std::string(CGFS_SOURCE_DIR "/tests/scenes/") + name + ".scene");
+                LoadSceneFile(std::string(CGFS_SOURCE_DIR "/tests/data/scenes/") + name + ".scene");
             CheckFilteredEqualsUnfiltered(scene, 17, 13);
         }
     }

@@ -310,7 +310,7 @@ TEST_CASE("CheckRange: refuses a value outside the precision and names one that 
 }
 
 TEST_CASE("RenderVariant: every variant renders Figure 2-11 but for exact tangents") {
-    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/golden/fig2_11_600x600.png");
+    const Canvas golden = ReadPNG(CGFS_SOURCE_DIR "/tests/data/golden/fig2_11_600x600.png");
     const Scene scene = Figure2_10Scene();
     for (const Variant& variant : AllVariants()) {
         CAPTURE(Name(variant));

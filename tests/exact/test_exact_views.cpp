@@ -123,7 +123,7 @@ TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene
 }
 
 TEST_CASE("exact views: the unfiltered views' pixels on the adversarial scenes") {
-    for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/scenes")) {
+    for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/data/scenes")) {
         CAPTURE(file.filename().string());
         const Written s = Loaded(file);
         for (View view : kViews)

@@ -1,4 +1,4 @@
-# Shared by tests/window_test.sh and tests/window_screenshot.sh: finding the
+# Shared by tests/system/window_test.sh and tests/system/window_screenshot.sh: finding the
 # chapter02_basic window in an X server and reading its canvas back.
 fail() { echo "FAIL: $*"; exit 1; }
 

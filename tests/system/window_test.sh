@@ -10,7 +10,7 @@ memory=1 # --no-memory skips the peak-memory check (sanitizers inflate memory)
 [ "${2:-}" = --no-memory ] && memory=0
 here=$(dirname "$(realpath "$0")")
 # An extreme scene whose variants render differently (docs/accuracy.md).
-scene=$(realpath "$here/../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
+scene=$(realpath "$here/../../chapter02_basic/scenes/extreme/telephoto_1e8.scene")
 for tool in xvfb-run xdotool import compare convert openbox; do
     command -v "$tool" >/dev/null || { echo "window test needs $tool (.ci/install-deps)"; exit 1; }
 done
