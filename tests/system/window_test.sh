@@ -26,6 +26,8 @@ for env in "env -u DISPLAY -u WAYLAND_DISPLAY" "env SDL_VIDEODRIVER=dummy"; do
     $env "$bin" 2>err.txt || status=$?
     [ "$status" = 1 ] || { echo "FAIL: '$env chapter02_basic' exited $status, not 1"; exit 1; }
     grep -q -- "-o FILE.png" err.txt || { echo "FAIL: no -o hint: $(cat err.txt)"; exit 1; }
+    grep -q -- ": chapter02_basic -o picture.png$" err.txt ||
+        { echo "FAIL: no command to paste: $(cat err.txt)"; exit 1; }
     [ "$(wc -l <err.txt)" = 1 ] || { echo "FAIL: not one line: $(cat err.txt)"; exit 1; }
 done
 
