@@ -81,13 +81,15 @@ kill -0 "$pid" || fail "S beside a looping symlink ended the program"
 echo "S saved chapter02_basic-2.png, equal to the render, past a looping symlink"
 
 # V cycles the views; each canvas is that view's -o render, and S saves the view.
+# The strip follows: the viewport view's legend is not the image's (its render time may
+# well be the same, to the tenth of a millisecond the strip shows).
 for view in viewport discriminant depth regions error image; do
     "$bin" --view "$view" -o "view_$view.png" 2>/dev/null
     xdotool key v
     wait_for_canvas "$wid" 600x600 "view_$view.png"
     echo "V: the canvas shows --view $view"
+    if [ "$view" = viewport ]; then wait_strip_change "$wid" 600x600 strip1.png; fi
 done
-wait_strip_change "$wid" 600x600 strip1.png
 
 xdotool key q
 wait_exit "$pid" || fail "Q: exit status $?"
