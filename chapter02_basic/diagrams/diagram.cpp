@@ -55,8 +55,6 @@ Diagram MakeDiagram(const Scene& scene, int Cw, int Ch, DiagramPlane plane,
                     std::optional<std::pair<int, int>> pixel) {
     Diagram g{};
     g.plane = plane;
-    g.h_axis = plane == DiagramPlane::side ? 'z' : 'x';
-    g.v_axis = plane == DiagramPlane::side ? 'y' : 'z';
     g.viewport_side = plane == DiagramPlane::side ? scene.Vh : scene.Vw;
     g.d = scene.d;
     g.fov_degrees = FieldOfViewDegrees(g.viewport_side, scene.d);

@@ -45,7 +45,6 @@ struct DiagramMark {
 
 struct Diagram {
     DiagramPlane plane;
-    char h_axis, v_axis;     // 'z', 'y' (side) or 'x', 'z' (top)
     double viewport_side, d; // V_h (side) or V_w (top), and d
     double fov_degrees;      // 2 atan(viewport_side / 2d)
     std::vector<DiagramCircle> circles;

@@ -9,7 +9,6 @@
 #include "common/image_file.h"
 #include "common/printable.h"
 
-#include <chrono>
 #include <iostream>
 #include <new>
 #include <optional>
@@ -90,13 +89,6 @@ int RenderToFile(const Options& options, const Scene& scene, const SceneDecimals
 
 std::string OutOfMemoryMessage(int Cw, int Ch) {
     return "out of memory for a " + std::to_string(Cw) + "x" + std::to_string(Ch) + " canvas";
-}
-
-double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas) {
-    const auto start = std::chrono::steady_clock::now();
-    RenderVariant(variant, scene, canvas);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
 }
 
 int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,

@@ -17,9 +17,6 @@ namespace cgfs {
 // into it and shows it until the reader quits; returns the exit status.
 using ShowWindowFn = std::function<int(const Scene&, const Options&)>;
 
-// RenderVariant, returning how long it took in milliseconds (for the title).
-double TimedRender(const Variant& variant, const Scene& scene, Canvas& canvas);
-
 // The message for a canvas that does not fit in memory.
 std::string OutOfMemoryMessage(int Cw, int Ch);
 
