@@ -1,6 +1,7 @@
 #include "chapter02_basic/program/app.h"
 
 #include "chapter02_basic/diagrams/diagram.h"
+#include "chapter02_basic/diagrams/diagram_picture.h"
 
 #include "chapter02_basic/program/progress.h"
 #include "chapter02_basic/program/scene_file.h"
@@ -152,9 +153,15 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     }
     if (options.diagram) {
         try {
-            WriteVectorImage(*options.output,
-                             DiagramSvg(MakeDiagram(scene, options.Cw, options.Ch, *options.diagram,
-                                                    options.probe)));
+            const Diagram diagram =
+                MakeDiagram(scene, options.Cw, options.Ch, *options.diagram, options.probe);
+            if (ImageFormatOf(*options.output) == ImageFormat::svg) {
+                WriteVectorImage(*options.output, DiagramSvg(diagram));
+            } else {
+                Canvas picture(options.Cw, options.Ch);
+                DrawDiagram(diagram, picture);
+                WriteImage(*options.output, picture);
+            }
         } catch (const PixelOffCanvas& e) {
             err << "chapter02_basic: error: " << e.what() << "\n";
             return 2;

@@ -180,8 +180,9 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
     if (quadratic_given && options.variant.precision == Precision::exact)
         throw UsageError("--quadratic does not apply to --precision exact, which uses no formula");
     const bool svg = options.output && ImageFormatOf(*options.output) == ImageFormat::svg;
-    if (options.diagram && !svg)
-        throw UsageError("--diagram draws an SVG file: give it -o FILE.svg");
+    if (options.diagram && !options.output)
+        throw UsageError("--diagram draws into a file: give it -o FILE.svg (or FILE.png, a "
+                         "picture of --size; in the window, G shows the diagram)");
     if (svg && !options.diagram)
         throw UsageError("-o '" + PrintableName(*options.output) +
                          "': an .svg file holds a --diagram (side or top); write the image as "
@@ -215,7 +216,8 @@ Options:
   --view V            what the picture shows (docs/views.md):
                         image         the chapter's image (default)
                         viewport      V of each pixel (E1..E3) as a color ramp
-                        discriminant  how many spheres each ray's line meets (E13)
+                        discriminant  E13's b^2 - 4ac as 1 - (h/r)^2, h the line's
+                                      distance from the nearest sphere's center
                         depth         closest_t, near light, far dark
                         regions       Table 2-1's region of the smallest root
                         error         pixels unlike the exact image, in magenta
@@ -228,7 +230,8 @@ Options:
                       its image: side (the y-z plane) or top (the x-z plane),
                       with the camera, the viewport at d, the field of view and
                       the spheres; with --probe X,Y, also that pixel's ray and
-                      its points at t = 1, t1 and t2
+                      its points at t = 1, t1 and t2 (-o FILE.png draws the
+                      same shapes, without their labels, at --size)
   --                  every argument after it is a scene file
   --version           print the program's version
   -h, --help          print this help
@@ -240,6 +243,8 @@ Window keys:
                       (skipping those whose range cannot hold the scene)
   F                   next formula for the roots: book, stable
   R                   reload the scene file (it also reloads when it changes)
+  G                   the diagram of the scene (side, then top, then the
+                      picture again) with the last clicked pixel's ray
   S                   save the picture shown as a PNG in the working folder
   Esc, Q              quit
 The strip under the picture shows the scene, the variant, the view and its

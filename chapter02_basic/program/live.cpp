@@ -49,14 +49,14 @@ std::vector<std::string> StripLines(const StripState& s) {
         s.shown ? std::vector<std::string>{s.scene_name + " | " + Name(s.variant) + " | view " +
                                                Name(s.view) + " | " + Fixed(s.render_ms, 1) +
                                                " ms, " + Fixed(mrays, 1) + " Mrays/s",
-                                           Legend(s.view, s.stats)}
+                                           s.diagram.empty() ? Legend(s.view, s.stats) : s.diagram}
                 : std::vector<std::string>{s.scene_name + " | nothing shown yet"};
     if (!s.notice.empty())
         lines.push_back(s.notice);
     if (!s.error.empty())
         lines.push_back(s.error);
     lines.insert(lines.end(), s.probe.begin(), s.probe.end());
-    lines.push_back("keys: V view  P precision  F formula  R reload  S save  Q quit");
+    lines.push_back("keys: V view  P precision  F formula  G diagram  R reload  S save  Q quit");
     return lines;
 }
 

@@ -37,6 +37,7 @@ struct StripState {
     std::string error;              // the last reload's error, if it failed
     bool shown = true;              // false until the first render is on the screen
     std::string notice;             // what the last key did, or why it did nothing
+    std::string diagram;            // G: the diagram's legend, in place of the view's
 };
 std::vector<std::string> StripLines(const StripState& state);
 

@@ -1,5 +1,6 @@
 #include "chapter02_basic/program/window_loop.h"
 
+#include "chapter02_basic/diagrams/diagram_picture.h"
 #include "chapter02_basic/program/app.h"
 #include "chapter02_basic/program/live.h"
 #include "chapter02_basic/program/scene_file.h"
@@ -73,6 +74,10 @@ class WindowLoop {
     void FinishRender();
     void Reload();
     void ShowStrip();
+    // The render, or with G the diagram of the scene and of the last clicked pixel's ray.
+    void ShowPicture();
+    void Save();
+    void NextDiagram();
     // Shows what a key did, or why it did nothing, in the strip for a few seconds.
     void Notice(const std::string& text) {
         strip_.notice = text;
@@ -101,10 +106,13 @@ class WindowLoop {
     StripState strip_;
     std::optional<FileWatch> watch_;
     std::optional<std::pair<int, int>> mouse_;
+    std::optional<std::pair<int, int>> clicked_; // the pixel whose ray the diagram draws
+    std::optional<DiagramPlane> diagram_;        // G: side, top, or the picture (none)
 
     // The render runs off the event loop, into canvas_, which the loop leaves alone
     // until done_; meanwhile the window keeps showing the previous picture.
     Canvas canvas_;
+    std::optional<Canvas> diagram_canvas_; // the event loop's own, made at the first G
     std::thread render_;
     std::atomic<bool> cancel_{false}, done_{false};
     std::atomic<double> progress_{0};
@@ -165,12 +173,61 @@ void WindowLoop::FinishRender() {
     strip_.stats = next_stats_;
     strip_.variant = next_variant_;
     strip_.view = next_view_;
-    window_.Show(canvas_);
     shown_ = true;
+    ShowPicture();
     strip_.shown = true;
     window_.SetTitle(WindowTitle(next_variant_, strip_.render_ms));
     std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_) << " in "
               << strip_.render_ms << " ms" << std::endl;
+}
+
+void WindowLoop::ShowPicture() {
+    if (diagram_) {
+        const Diagram diagram = MakeDiagram(scene_, options_.Cw, options_.Ch, *diagram_, clicked_);
+        if (!diagram_canvas_)
+            diagram_canvas_.emplace(options_.Cw, options_.Ch);
+        DrawDiagram(diagram, *diagram_canvas_);
+        strip_.diagram = DiagramLegend(diagram);
+        window_.Show(*diagram_canvas_);
+        return;
+    }
+    strip_.diagram.clear();
+    if (shown_ && !rendering_)
+        window_.Show(canvas_);
+    else
+        window_.Present();
+}
+
+void WindowLoop::NextDiagram() {
+    diagram_ = !diagram_                         ? std::optional(DiagramPlane::side)
+               : *diagram_ == DiagramPlane::side ? std::optional(DiagramPlane::top)
+                                                 : std::nullopt;
+    ShowPicture();
+    if (!diagram_ && rendering_)
+        Notice("G: the picture shows again when its render ends");
+    else if (diagram_ && !clicked_)
+        Notice("G: click a pixel of the picture first to see its ray");
+}
+
+void WindowLoop::Save() {
+    // The picture as shown, not the strip; a failed save keeps the window open.
+    if (!diagram_ && rendering_) {
+        const std::string why = shown_ ? "the picture is being rendered again; S saves once it "
+                                         "is shown"
+                                       : "nothing to save until the first render ends";
+        std::cerr << "chapter02_basic: " << why << std::endl;
+        Notice("S: " + why);
+        return;
+    }
+    const std::string name = NextScreenshotName();
+    try {
+        WriteImage(name, diagram_ ? *diagram_canvas_ : canvas_);
+        std::cout << "saved " << name << std::endl;
+        Notice("S: saved " + name);
+    } catch (const std::exception& e) { // a failed save keeps the window open
+        std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
+        Notice(std::string("S: not saved: ") + e.what());
+    }
 }
 
 void WindowLoop::ShowStrip() {
@@ -220,29 +277,10 @@ int WindowLoop::Run() {
             FinishRender();
             ShowStrip();
         }
-        if (key && event.key == 's') {
-            // The view as shown, not the strip; a failed save keeps the window open.
-            if (rendering_ && !shown_) {
-                std::cerr << "chapter02_basic: nothing to save until the first render ends"
-                          << std::endl;
-                Notice("S: nothing to save until the first render ends");
-            } else if (rendering_) {
-                std::cerr << "chapter02_basic: the picture is being rendered again; S saves "
-                             "once it is shown"
-                          << std::endl;
-                Notice("S: the picture is being rendered again; S saves once it is shown");
-            } else {
-                const std::string name = NextScreenshotName();
-                try {
-                    WriteImage(name, canvas_);
-                    std::cout << "saved " << name << std::endl;
-                    Notice("S: saved " + name);
-                } catch (const std::exception& e) { // a failed save keeps the window open
-                    std::cerr << "chapter02_basic: error: " << e.what() << std::endl;
-                    Notice(std::string("S: not saved: ") + e.what());
-                }
-            }
-        }
+        if (key && event.key == 's')
+            Save();
+        if (key && event.key == 'g')
+            NextDiagram();
         if (key && (event.key == 'p' || event.key == 'f' || event.key == 'v')) {
             const Variant next_variant = event.key == 'p'   ? NextPrecision(variant_, scene_)
                                          : event.key == 'f' ? NextQuadratic(variant_)
@@ -281,17 +319,17 @@ int WindowLoop::Run() {
             }
             continue;
         }
-        if (event.kind == WindowEvent::redraw) {
-            if (shown_ && !rendering_)
-                window_.Show(canvas_);
-            else
-                window_.Present();
-        }
-        if (event.kind == WindowEvent::mouse_move || event.kind == WindowEvent::click)
+        if (event.kind == WindowEvent::redraw)
+            ShowPicture();
+        // Over the diagram the mouse points at no pixel: the strip keeps the clicked one's.
+        if (!diagram_ &&
+            (event.kind == WindowEvent::mouse_move || event.kind == WindowEvent::click))
             mouse_ = CanvasPixel(event.Sx, event.Sy);
-        if (mouse_) {
-            const ProbeReport report = ProbeOf(mouse_->first, mouse_->second);
-            if (event.kind == WindowEvent::click) {
+        const std::optional<std::pair<int, int>> probed = diagram_ ? clicked_ : mouse_;
+        if (probed) {
+            const ProbeReport report = ProbeOf(probed->first, probed->second);
+            if (event.kind == WindowEvent::click && !diagram_) {
+                clicked_ = mouse_;
                 PrintProbe(std::cout, report);
                 std::cout << std::flush;
             }

@@ -50,8 +50,25 @@ Color RegionColor(Region region, const Scene& scene) {
     return scene.background_color;
 }
 
-Color MeetsColor(int meets, bool tangent) {
-    return tangent ? kTangent : kMeets[std::min(meets, 3)];
+// The discriminant view's pixel: orange where some sphere's discriminant is exactly 0, else
+// the ramp of the chosen sphere (-1: the line meets none).
+Color DiscriminantPixel(bool tangent, int chosen, int level) {
+    return tangent ? kTangent : chosen < 0 ? kMisses : DiscriminantColor(level);
+}
+
+// The tangent pixels, single pixels of the picture, ringed so that they can be seen.
+void RingTangents(Canvas& canvas, const std::vector<std::vector<std::pair<int, int>>>& tangents) {
+    constexpr int R = kTangentRing;
+    for (const auto& worker : tangents)
+        for (const auto& [x, y] : worker)
+            for (int dy = -R - 1; dy <= R + 1; ++dy)
+                for (int dx = -R - 1; dx <= R + 1; ++dx) {
+                    const int r2 = dx * dx + dy * dy; // (R - 1/2)^2 <= r2 <= (R + 1/2)^2
+                    if (4 * r2 >= (2 * R - 1) * (2 * R - 1) &&
+                        4 * r2 <= (2 * R + 1) * (2 * R + 1) &&
+                        OnCanvas(canvas.Cw(), canvas.Ch(), x + dx, y + dy))
+                        canvas.PutPixel(x + dx, y + dy, kTangent);
+                }
 }
 
 // The same spheres, each colored with its index, so that TraceRay itself says
@@ -179,31 +196,50 @@ void RenderRoundedView(View view, const Scene& scene, Canvas& canvas, ViewStats*
             closest_t);
         return;
     }
-    ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
+    std::vector<std::vector<std::pair<int, int>>> tangents(
+        static_cast<std::size_t>(std::max(1, control.threads)));
+    ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
         const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
         if (view == View::viewport) {
             canvas.PutPixel(x, y, ViewportColor(double(D.x), double(D.y), scene));
             return;
         }
-        int meets = 0;
-        bool tangent = false;
+        if (view == View::discriminant) {
+            // Of the spheres the line meets, the one whose center is nearest the camera
+            // along it: the smallest |b| = 2 |<C, D>| (the first in scene order on a tie).
+            bool tangent = false;
+            int chosen = -1;
+            T chosen_b = inf;
+            long double v = 0;
+            for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+                const Sphere& sphere = scene.spheres[i];
+                const RaySphereQuadratic<T> q = QuadraticCoefficients(O, D, sphere);
+                const T disc = DiscriminantOf<Formula>(q, D, sphere);
+                if (!(disc >= 0))
+                    continue;
+                tangent = tangent || disc == 0;
+                if (chosen < 0 || std::abs(q.b) < chosen_b) {
+                    chosen = static_cast<int>(i);
+                    chosen_b = std::abs(q.b);
+                    const long double r = sphere.radius;
+                    v = static_cast<long double>(disc) /
+                        (4 * static_cast<long double>(q.a) * r * r);
+                }
+            }
+            if (tangent)
+                tangents[static_cast<std::size_t>(w)].push_back({x, y});
+            canvas.PutPixel(x, y, DiscriminantPixel(tangent, chosen, DiscriminantLevel(v)));
+            return;
+        }
         long double smallest = std::numeric_limits<long double>::infinity();
         for (const Sphere& sphere : scene.spheres) {
-            if (view == View::discriminant) {
-                const T disc =
-                    DiscriminantOf<Formula>(QuadraticCoefficients(O, D, sphere), D, sphere);
-                meets += disc > 0;
-                tangent = tangent || disc == 0;
-            } else {
-                const auto [t1, t2] = Formula::IntersectRaySphere(O, D, sphere);
-                smallest = std::min(
-                    {smallest, static_cast<long double>(t1), static_cast<long double>(t2)});
-            }
+            const auto [t1, t2] = Formula::IntersectRaySphere(O, D, sphere);
+            smallest =
+                std::min({smallest, static_cast<long double>(t1), static_cast<long double>(t2)});
         }
-        canvas.PutPixel(x, y,
-                        view == View::discriminant ? MeetsColor(meets, tangent)
-                                                   : RegionColor(RegionOf(smallest), scene));
+        canvas.PutPixel(x, y, RegionColor(RegionOf(smallest), scene));
     });
+    RingTangents(canvas, tangents);
 }
 
 // E11 in rationals, for the ray D of one pixel: a t^2 - 2 beta t + c = 0 with
@@ -280,18 +316,19 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         return;
     }
     struct ExactSphere {
-        mpq_class cx, cy, cz, c;
+        mpq_class cx, cy, cz, c, r2;
     };
     std::vector<ExactSphere> spheres;
     for (const auto& [cx, cy, cz, r] : numbers.spheres)
-        spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r});
+        spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r, r * r});
     const mpq_class Vw_over_Cw = numbers.Vw / Cw, Vh_over_Ch = numbers.Vh / Ch, d(numbers.d);
     // The filter's signs where they are certain (docs/views.md, "discriminant" and
     // "regions"); rationals for the rest.
     const ExactFilter filter(scene, numbers, Cw, Ch);
     filtered = filtered && filter.Applies();
-    std::vector<std::vector<ExactFilter::Signs>> signs(
-        static_cast<std::size_t>(std::max(1, control.threads)));
+    const std::size_t workers = static_cast<std::size_t>(std::max(1, control.threads));
+    std::vector<std::vector<ExactFilter::Signs>> signs(workers);
+    std::vector<std::vector<std::pair<int, int>>> tangents(workers);
     ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
         std::vector<ExactFilter::Signs>& certain = signs[static_cast<std::size_t>(w)];
         if (filtered)
@@ -313,17 +350,24 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
             }
             return *ray;
         };
-        int meets = 0;
         bool tangent = false;
+        int chosen = -1; // the discriminant view's sphere: the smallest |beta|, as in T
+        mpq_class chosen_beta;
         Region smallest = Region::none;
         for (std::size_t i = 0; i < spheres.size(); ++i) {
             const ExactSphere& s = spheres[i];
             const ExactFilter::Signs* f = filtered ? &certain[i] : nullptr;
             const int sign = f != nullptr && f->disc != 0 ? f->disc : sgn(exact(i).disc);
-            meets += sign > 0;
             tangent = tangent || sign == 0;
-            if (sign < 0 || view != View::regions)
+            if (sign < 0)
                 continue;
+            if (view == View::discriminant) {
+                if (chosen < 0 || abs(exact(i).beta) < chosen_beta) {
+                    chosen = static_cast<int>(i);
+                    chosen_beta = abs(exact(i).beta);
+                }
+                continue;
+            }
             std::optional<Region> region =
                 f != nullptr ? FilteredRegion(sgn(s.c), *f) : std::nullopt;
             if (!region) {
@@ -334,10 +378,23 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
             }
             smallest = smallest == Region::none ? *region : std::min(smallest, *region);
         }
-        canvas.PutPixel(x, y,
-                        view == View::discriminant ? MeetsColor(meets, tangent)
-                                                   : RegionColor(smallest, scene));
+        if (view == View::regions) {
+            canvas.PutPixel(x, y, RegionColor(smallest, scene));
+            return;
+        }
+        int level = 0; // floor(256 disc / (a r^2)), at most 255, in integers
+        if (chosen >= 0 && !tangent) {
+            const ExactQuadratic& q = exact(static_cast<std::size_t>(chosen));
+            const mpq_class v = 256 * q.disc / (q.a * spheres[static_cast<std::size_t>(chosen)].r2);
+            const mpz_class floor = v.get_num() / v.get_den(); // v > 0: truncation is floor
+            level = floor < 255 ? static_cast<int>(floor.get_si()) : 255;
+        }
+        if (tangent)
+            tangents[static_cast<std::size_t>(w)].push_back({x, y});
+        canvas.PutPixel(x, y, DiscriminantPixel(tangent, chosen, level));
     });
+    if (view == View::discriminant)
+        RingTangents(canvas, tangents);
 }
 
 void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats,
@@ -418,6 +475,20 @@ Color ViewportColor(double Vx, double Vy, const Scene& scene) {
     return {ramp(Vx, scene.Vw), ramp(Vy, scene.Vh), 128};
 }
 
+int DiscriminantLevel(long double v) {
+    if (!(v > 0))
+        return 0;
+    return v >= 1 ? 255 : std::min(255, static_cast<int>(256 * v));
+}
+
+Color DiscriminantColor(int level) {
+    const auto mix = [level](std::uint8_t low, std::uint8_t high) {
+        return static_cast<std::uint8_t>((low * (255 - level) + high * level + 127) / 255);
+    };
+    return {mix(kRampLow.r, kRampHigh.r), mix(kRampLow.g, kRampHigh.g),
+            mix(kRampLow.b, kRampHigh.b)};
+}
+
 Color DepthColor(double t, double t_near, double t_far) {
     const double span = std::log(t_far) - std::log(t_near);
     const double s = span > 0 ? (std::log(t) - std::log(t_near)) / span : 0;
@@ -451,8 +522,9 @@ std::string Legend(View view, const ViewStats& stats) {
         return "viewport: V of each pixel (E1..E3); red = V_x from -Vw/2 to Vw/2, green = V_y "
                "from -Vh/2 to Vh/2";
     case View::discriminant:
-        return "discriminant (E13): how many spheres the ray's line meets, white 0, light blue "
-               "1, blue 2, navy 3+; orange: tangent (exactly 0)";
+        return "discriminant (E13) of the sphere the line meets nearest, as disc / (4 a r^2) = "
+               "1 - (h/r)^2: pale yellow 0 (its silhouette) to dark blue 1 (through its center); "
+               "near-white: meets none; orange, ringed: exactly 0 (tangent)";
     case View::depth:
         return "depth: closest_t, light (t = " + Format("%.4g", stats.t_near) +
                ") to dark (t = " + Format("%.4g", stats.t_far) +

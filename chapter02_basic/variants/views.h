@@ -28,12 +28,12 @@ struct ViewStats {
 
 // The colors the views paint; the legends name them.
 namespace view_colors {
-inline constexpr Color kWrong{255, 0, 255};          // error: differs from the exact image
-inline constexpr Color kTangent{255, 140, 0};        // discriminant exactly 0
-inline constexpr Color kMeets[4] = {{245, 245, 245}, // discriminant > 0 for 0, 1, 2, 3+ spheres
-                                    {150, 190, 235},
-                                    {60, 110, 200},
-                                    {20, 30, 110}};
+inline constexpr Color kWrong{255, 0, 255};        // error: differs from the exact image
+inline constexpr Color kTangent{255, 140, 0};      // discriminant exactly 0, ringed
+inline constexpr Color kMisses{245, 245, 245};     // discriminant < 0 for every sphere
+inline constexpr Color kRampLow{250, 225, 120};    // discriminant ramp: level 0, the silhouette
+inline constexpr Color kRampHigh{15, 35, 125};     // level 255, the line through the center
+inline constexpr int kTangentRing = 4;             // the ring's radius around a tangent, pixels
 inline constexpr Color kBehind{170, 70, 190};      // regions: t < 0
 inline constexpr Color kBeforePlane{240, 170, 40}; // regions: 0 <= t < 1
 inline constexpr Color kInScene{60, 160, 90};      // regions: t >= 1
@@ -41,6 +41,11 @@ inline constexpr Color kInScene{60, 160, 90};      // regions: t >= 1
 
 // viewport: V_x over [-Vw/2, Vw/2] as red 0..255, V_y over [-Vh/2, Vh/2] as green, blue 128.
 Color ViewportColor(double Vx, double Vy, const Scene& scene);
+// discriminant: disc / (4 a r^2) = 1 - (h / r)^2 of the sphere the line meets, h the line's
+// distance from its center: 0 on the silhouette, 1 through the center; level floor(256 v),
+// at most 255, from kRampLow to kRampHigh.
+int DiscriminantLevel(long double v);
+Color DiscriminantColor(int level);
 // depth: grey from 230 (t_near) to 30 (t_far) on a logarithmic scale.
 Color DepthColor(double t, double t_near, double t_far);
 // error: a pixel the variant gets right, the exact image's color halfway to white.

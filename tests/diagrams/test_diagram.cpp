@@ -144,9 +144,9 @@ TEST_CASE("diagram: --diagram on the command line") {
     CHECK(run({"--diagram", "front", "-o", path}, &err) == 2);
     CHECK(err == "chapter02_basic: error: --diagram 'front': expected side or top (see --help)\n");
     CHECK(run({"--diagram", "side"}, &err) == 2);
-    CHECK(err == "chapter02_basic: error: --diagram draws an SVG file: give it -o FILE.svg (see "
+    CHECK(err == "chapter02_basic: error: --diagram draws into a file: give it -o FILE.svg (or "
+                 "FILE.png, a picture of --size; in the window, G shows the diagram) (see "
                  "--help)\n");
-    CHECK(run({"--diagram", "side", "-o", (dir / "x.png").string()}, &err) == 2);
     CHECK(run({"-o", path}, &err) == 2);
     CHECK(err.find("an .svg file holds a --diagram") != std::string::npos);
     CHECK(run({"--diagram", "top", "--view", "depth", "-o", path}, &err) == 2);

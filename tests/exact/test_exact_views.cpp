@@ -139,7 +139,7 @@ TEST_CASE("exact views: the signs the filter cannot call, settled in rationals")
                    "sphere { center = (0, 0, 4) radius = 2.4 color = (255, 0, 0) }\n");
         const Canvas c = Checked(View::discriminant, s, 8, 8);
         CHECK(c.At(ScreenX(8, 3), ScreenY(8, 0)) == view_colors::kTangent);
-        CHECK(c.At(ScreenX(8, 2), ScreenY(8, 0)) == view_colors::kMeets[1]);
+        CHECK(c.At(ScreenX(8, 0), ScreenY(8, 0)) == DiscriminantColor(255)); // through the center
         Checked(View::regions, s, 8, 8);
         Checked(View::depth, s, 8, 8);
     }

@@ -94,17 +94,21 @@ TEST_CASE("window strip") {
         CHECK(lines[0] == "Figure 2-10 | long-double/stable | view error | 12.5 ms, 28.8 Mrays/s");
         CHECK(lines[1] == "42 pixels differ from the exact image (magenta); the rest faded");
         CHECK(lines[2] == "probe line");
-        CHECK(lines[3] == "keys: V view  P precision  F formula  R reload  S save  Q quit");
+        CHECK(lines[3] ==
+              "keys: V view  P precision  F formula  G diagram  R reload  S save  Q quit");
         s.error = "s.scene:3:1: error: unknown key 'x'";
         CHECK(StripLines(s)[2] == s.error);
         // What a key did shows after the legend; before the first picture, no numbers.
         s.notice = "S: saved chapter02_basic-1.png";
         CHECK(StripLines(s)[2] == s.notice);
         CHECK(StripLines(s)[3] == s.error);
+        // G: the diagram's legend in place of the view's.
+        s.diagram = "diagram, side";
+        CHECK(StripLines(s)[1] == "diagram, side");
         s.shown = false;
         CHECK(StripLines(s)[0] == "Figure 2-10 | nothing shown yet");
         CHECK(StripLines(s).back() ==
-              "keys: V view  P precision  F formula  R reload  S save  Q quit");
+              "keys: V view  P precision  F formula  G diagram  R reload  S save  Q quit");
     }
 }
 

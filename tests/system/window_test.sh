@@ -2,8 +2,9 @@
 # Runs the real chapter02_basic in an X server (Xvfb) and checks that its
 # window's canvas is exactly what -o writes for the current view, that the
 # strip below it shows the numbers and follows the mouse and the keys, that a
-# click prints --probe, that an edited scene reloads, that S saves, that Q,
-# Esc, closing and signals quit, and that with no display it exits 1 suggesting -o.
+# click prints --probe, that G shows the clicked pixel's ray in the diagrams, that an
+# edited scene reloads, that S saves, that Q, Esc, closing and signals quit, and that
+# with no display it exits 1 suggesting -o.
 set -euo pipefail
 bin=$(realpath "$1")
 memory=1 # --no-memory skips the peak-memory check (sanitizers inflate memory)
@@ -68,6 +69,16 @@ for _ in $(seq 50); do grep -q '^color ' out.txt && break; sleep 0.1; done
 sed -n '/^variant /,/^color /p' out.txt >clicked.txt
 diff probe.txt clicked.txt >/dev/null || fail "the click printed: $(cat clicked.txt)"
 echo "a click at screen (300, 449) prints --probe 0,-150"
+
+# G: the diagram of the clicked pixel's ray, from the side, then from above, then the picture.
+"$bin" --diagram side --probe 0,-150 -o diagram_side.png
+"$bin" --diagram top --probe 0,-150 -o diagram_top.png
+xdotool windowfocus --sync "$wid"
+for shown in diagram_side diagram_top expected; do
+    xdotool key g
+    wait_for_canvas "$wid" 600x600 "$shown.png"
+done
+echo "G shows pixel (0, -150)'s ray in the side and top diagrams, then the picture again"
 
 # A symlink that loops on itself takes the first name: S neither follows it nor stops.
 ln -s chapter02_basic-1.png chapter02_basic-1.png

@@ -88,47 +88,83 @@ TEST_CASE("views: viewport is E1..E3's V as a ramp") {
           Color{191, 128, 128}); // V_x = 0.875, 255 (0.875 / 3.5 + 1/2) = 191.25
 }
 
-TEST_CASE("views: discriminant counts the spheres each line meets, and marks tangents") {
+TEST_CASE("views: discriminant is 1 - (h/r)^2 of the nearest sphere met, tangents ringed") {
+    // The ramp's ends and its middle.
+    CHECK(DiscriminantColor(0) == kRampLow);
+    CHECK(DiscriminantColor(255) == kRampHigh);
+    CHECK(DiscriminantColor(128) == Color{132, 130, 123}); // red (250 127 + 15 128 + 127) / 255
+    CHECK(DiscriminantLevel(0.5L) == 128);
+    CHECK(DiscriminantLevel(1) == 255);
+    CHECK(DiscriminantLevel(-1e-30L) == 0);
     const Scene scene = Figure2_10Scene();
     for (const Variant& variant : EveryVariant()) {
         CAPTURE(Name(variant));
         const Canvas c = View_(View::discriminant, variant, scene, 600, 600);
-        CHECK(At(c, 0, -150) == kMeets[1]);   // the probe: red 4, blue and green -16.75
-        CHECK(At(c, -300, 299) == kMeets[0]); // a corner: every discriminant < 0
+        // The probe's ray D = (0, -1/4, 1) passes the red sphere's center (0, -1, 3) at
+        // h^2 = |C x D|^2 / |D|^2 = (1/16) / (17/16) = 1/17 of r^2 = 1: v = 16/17, level
+        // floor(256 * 16/17) = 240.
+        CHECK(At(c, 0, -150) == DiscriminantColor(240));
+        // Through the center, V = (0, -1/3, 1): v = 1 but for V_y's rounding.
+        CHECK(At(c, 0, -200) == DiscriminantColor(255));
+        CHECK(At(c, -300, 299) == kMisses); // a corner: every discriminant < 0
     }
     // The ray (0, 0, 1) grazes a sphere of center (1, 0, 2) and radius 1: b^2 - 4ac =
-    // 16 - 16 = 0 exactly in every arithmetic. A second sphere on the axis is met.
+    // 16 - 16 = 0 exactly in every arithmetic. Orange, and ringed at radius 4.
     Scene tangent;
-    tangent.spheres = {{{1, 0, 2}, 1, {1, 2, 3}}, {{0, 0, 9}, 1, {4, 5, 6}}};
+    tangent.spheres = {{{1, 0, 2}, 1, {1, 2, 3}}};
     for (const Variant& variant : EveryVariant()) {
         CAPTURE(Name(variant));
-        const Canvas c = View_(View::discriminant, variant, tangent, 9, 9);
+        const Canvas c = View_(View::discriminant, variant, tangent, 17, 17);
         CHECK(At(c, 0, 0) == kTangent);
-        CHECK(At(c, -4, 4) == kMeets[0]);
+        CHECK(At(c, 0, 4) == kTangent);
+        CHECK(At(c, -4, 0) == kTangent);
+        CHECK(At(c, 3, 3) == kTangent); // 18: within (3.5^2, 4.5^2)
+        CHECK_FALSE(At(c, 0, 2) == kTangent);
+        CHECK_FALSE(At(c, -8, 8) == kTangent);
     }
-    // The discriminant the view counts is Listing 2-5's: negative exactly where the
-    // listing returns (inf, inf), and its roots come from it, on every pixel of each scene.
-    for (const char* name : {"figure_2_10", "behind", "crossing", "wide", "telephoto"}) {
+    // Two spheres on the axis: the line meets both; the view shows the nearer center's.
+    Scene two;
+    two.spheres = {{{0, 0, 9}, 3, {4, 5, 6}}, {{0, 0, 4}, 1, {1, 2, 3}}};
+    for (const Variant& variant : EveryVariant()) {
+        CAPTURE(Name(variant));
+        // Pixel (2, 0) of 9 x 9: D = (2/9, 0, 1), |D|^2 = 85/81. Sphere 1 (z = 4): h^2 =
+        // 16 (4/81) / (85/81) = 64/85, v = 21/85, level 63; sphere 0 (z = 9) would give 1 - 36/85.
+        const Canvas c = View_(View::discriminant, variant, two, 9, 9);
+        CHECK(At(c, 2, 0) == DiscriminantColor(63));
+    }
+    // The view is Listing 2-5's discriminant: no pixel where the listing returns (inf, inf)
+    // for every sphere has a ramp color, none where it returns a root is near-white, and
+    // the orange pixels are the tangents (the probe's discriminant exactly 0) and their rings.
+    for (const std::string name : {"figure_2_10", "behind", "crossing", "wide", "telephoto"}) {
         CAPTURE(name);
         const Scene s = Shipped(name);
         const Canvas c = View_(View::discriminant, kDoubleBook, s, 40, 30);
+        std::vector<std::pair<int, int>> tangents;
         long mismatches = 0;
         ForEachCanvasPixel(40, 30, [&](int x, int y) {
             const auto p = ProbePixel<double, BookQuadratic>(s, 40, 30, x, y);
-            int meets = 0;
-            bool tangent_here = false;
+            bool misses = true;
             for (std::size_t i = 0; i < p.spheres.size(); ++i) {
-                const auto& sp = p.spheres[i];
                 const auto [t1, t2] = IntersectRaySphere(p.O, p.D, s.spheres[i]);
-                mismatches +=
-                    (sp.discriminant < 0) != (t1 == std::numeric_limits<double>::infinity() &&
-                                              t2 == std::numeric_limits<double>::infinity());
-                meets += sp.discriminant > 0;
-                tangent_here = tangent_here || sp.discriminant == 0;
+                misses = misses && t1 == std::numeric_limits<double>::infinity() &&
+                         t2 == std::numeric_limits<double>::infinity();
+                if (p.spheres[i].discriminant == 0)
+                    tangents.push_back({x, y});
             }
-            mismatches += !(At(c, x, y) == (tangent_here ? kTangent : kMeets[std::min(meets, 3)]));
+            const Color at = At(c, x, y);
+            if (!(at == kTangent))
+                mismatches += misses != (at == kMisses);
         });
         CHECK(mismatches == 0);
+        long stray = 0;
+        ForEachCanvasPixel(40, 30, [&](int x, int y) {
+            const bool near = std::any_of(tangents.begin(), tangents.end(), [&](auto t) {
+                const int dx = x - t.first, dy = y - t.second;
+                return dx * dx + dy * dy <= 20; // within the ring, radius 4.5
+            });
+            stray += At(c, x, y) == kTangent && !near;
+        });
+        CHECK(stray == 0);
     }
 }
 
