@@ -17,6 +17,8 @@ struct LadderStep {
     std::string summary; // what the step adds, in a line
     bool exact;          // an exact image (else double/book's), which its image must equal
     void (*render)(const Scene&, Canvas&, const SceneDecimals*);
+    std::string against; // the step its speed-up is measured against (empty: none)
+    int threads = 1;
 };
 
 // In the page's order.
@@ -24,6 +26,12 @@ const std::vector<LadderStep>& Ladder();
 
 // The step named so; throws std::invalid_argument for any other name.
 const LadderStep& LadderStepNamed(const std::string& name);
+
+// Listing 2-4's TraceRay in double on 8 x 8 tiles, each pixel testing only the spheres whose
+// exact footprint (exact/fast/footprint.h) meets its tile: the fast exact image's algorithm
+// without its exactness. A sphere the footprint leaves out has no exact root at t >= 1 there,
+// but may have a rounded one, so a pixel can differ from Listing 2-2's.
+void RenderBookTiles(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals);
 
 // The reference each step's image is compared with: Listing 2-2 in double/book on one
 // thread, or RenderExact.

@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -242,6 +243,8 @@ std::string Plot(const std::string& title, const std::string& x_label, const std
     double x0 = 1e300, x1 = 0, y0 = 1e300, y1 = 0;
     for (const Series& s : series)
         for (auto [x, y] : s.points) {
+            if (!std::isfinite(y))
+                continue; // a value the page does not show
             x0 = std::min(x0, x), x1 = std::max(x1, x);
             y0 = std::min(y0, y), y1 = std::max(y1, y);
         }
@@ -283,11 +286,13 @@ std::string Plot(const std::string& title, const std::string& x_label, const std
         const char* color = kColors[k % 5];
         svg << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"2\" points=\"";
         for (auto [x, y] : series[k].points)
-            svg << X(x) << "," << Y(y) << " ";
+            if (std::isfinite(y))
+                svg << X(x) << "," << Y(y) << " ";
         svg << "\"/>\n";
         for (auto [x, y] : series[k].points)
-            svg << "<circle cx=\"" << X(x) << "\" cy=\"" << Y(y) << "\" r=\"3\" fill=\"" << color
-                << "\"/>\n";
+            if (std::isfinite(y))
+                svg << "<circle cx=\"" << X(x) << "\" cy=\"" << Y(y) << "\" r=\"3\" fill=\""
+                    << color << "\"/>\n";
         svg << "<line x1=\"" << W - right + 12 << "\" y1=\"" << top + 20 * k + 10 << "\" x2=\""
             << W - right + 32 << "\" y2=\"" << top + 20 * k + 10 << "\" stroke=\"" << color
             << "\" stroke-width=\"2\"/>\n<text x=\"" << W - right + 38 << "\" y=\""
@@ -501,9 +506,15 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
             contenders.push_back(RendersFast(figure, canvases[3 * (t - 1) + 2], t, no_footprints));
         }
         const std::vector<double> ms = Medians(contenders, reps);
+        // A speed-up above the hardware threads' count has a cause this run does not
+        // measure: not shown.
         for (int t = 1; t <= 4; ++t)
-            for (std::size_t k = 0; k < 3; ++k)
-                threads[k].points.emplace_back(t, ms[k] / ms[3 * (t - 1) + k]);
+            for (std::size_t k = 0; k < 3; ++k) {
+                const double speedup = ms[k] / ms[3 * (t - 1) + k];
+                threads[k].points.emplace_back(t, speedup > r.machine.logical_cpus
+                                                      ? std::numeric_limits<double>::quiet_NaN()
+                                                      : speedup);
+            }
     }
     r.by_threads = threads;
     step(0.05);
@@ -557,13 +568,37 @@ double MsOf(const std::vector<LadderRow>& rows, const std::string& name) {
     throw std::logic_error("no ladder step " + name);
 }
 
-void LadderTable(std::ostream& md, const std::vector<LadderRow>& rows) {
-    md << "| step | what it adds | ms per frame | speed-up against the step before | speed-up "
-          "against double/book |\n|---|---|---:|---:|---:|\n";
-    for (std::size_t i = 0; i < rows.size(); ++i)
-        md << "| " << rows[i].step->name << " | " << rows[i].step->summary << " | "
-           << Ms(rows[i].ms) << " | " << (i == 0 ? "" : Ratio(rows[i - 1].ms / rows[i].ms)) << " | "
-           << Ratio(rows[0].ms / rows[i].ms) << " |\n";
+// What more threads save, "not shown" above the hardware threads' count: two threads cannot do
+// more than twice the work of one, and what else made them faster is not measured.
+std::string ThreadsRatio(double x, int hardware_threads) {
+    return x > hardware_threads ? "not shown" : Ratio(x);
+}
+
+// Each step's speed-up against the step it builds on (of the same thread count, but for the
+// two-thread steps, which are measured against their one-thread step), and against double/book.
+void LadderTable(std::ostream& md, const std::vector<LadderRow>& rows, int hardware_threads) {
+    md << "| step | what it adds | threads | ms per frame | measured against | speed-up | "
+          "speed-up against double/book |\n|---|---|---:|---:|---|---:|---:|\n";
+    const auto speedup = [&](const LadderRow& row, const std::string& base, double base_ms,
+                             int base_threads) {
+        const double x = base_ms / row.ms;
+        if (base == row.step->against && row.step->threads > base_threads)
+            return ThreadsRatio(x, hardware_threads);
+        return Ratio(x) + (row.step->threads == base_threads
+                               ? ""
+                               : " (" + std::to_string(row.step->threads) + " threads against " +
+                                     std::to_string(base_threads) + ")");
+    };
+    for (const LadderRow& row : rows) {
+        md << "| " << row.step->name << " | " << row.step->summary << " | " << row.step->threads
+           << " | " << Ms(row.ms) << " | " << row.step->against << " | ";
+        if (!row.step->against.empty())
+            md << speedup(row, row.step->against, MsOf(rows, row.step->against),
+                          LadderStepNamed(row.step->against).threads);
+        md << " | "
+           << speedup(row, rows.front().step->name, rows.front().ms, rows.front().step->threads)
+           << " |\n";
+    }
 }
 
 // A line under a ladder whose two-thread exact step is no faster than one thread.
@@ -587,7 +622,10 @@ std::string SeriesTable(const std::vector<Series>& series, const std::string& x_
     for (std::size_t i = 0; i < series.front().points.size(); ++i) {
         md << "| " << x_text(series.front().points[i].first);
         for (const Series& s : series)
-            md << " | " << (unit == "x" ? Ratio(s.points[i].second) : Ms(s.points[i].second));
+            md << " | "
+               << (!std::isfinite(s.points[i].second) ? std::string("not shown")
+                   : unit == "x"                      ? Ratio(s.points[i].second)
+                                                      : Ms(s.points[i].second));
         md << " |\n";
     }
     return md.str();
@@ -604,8 +642,10 @@ std::string Markdown(const Results& r, const Options& options) {
        << "The listings render Figure 2-10 in double (double/book) the way the book prints "
           "them. This page measures how much faster the same images come: first on every "
           "core, then the exact image of [exact.md](exact.md), made fast step by step as "
-          "[fast_exact.md](fast_exact.md) explains and proves. Every step renders the same "
-          "image as its reference, pixel for pixel (\"The images are the same\", below, "
+          "[fast_exact.md](fast_exact.md) explains and proves. Every exact step renders "
+          "RenderExact's image pixel for pixel, and two threads render Listing 2-2's; the one "
+          "double step that leaves spheres out, as the fast exact image does, counts the pixels "
+          "where its image is not the listing's (\"The images are the same\", below, "
           "checked by `tests/docs/test_performance_doc.cpp`).\n\n"
        << "Measured in one run of `bench/performance` (" << options.reps
        << " timed runs of each, after one warm-up, the contenders taking turns; medians) on "
@@ -616,8 +656,15 @@ std::string Markdown(const Results& r, const Options& options) {
           "ratios from one run are steadier.\n\n";
 
     md << "## The ladder, Figure 2-10 at " << r.ladder_size << " x " << r.ladder_size
-       << "\n\nOne thread unless the step says two; in-process, the render alone.\n\n";
-    LadderTable(md, r.ladder_figure);
+       << "\n\nIn-process, the render alone. Each step's speed-up is against the step it "
+          "builds on, named beside it, and against double/book on one thread; a two-thread "
+          "step is measured against its one-thread step and says so, and a speed-up above the "
+          "machine's hardware threads would have a cause this run does not measure, so it is "
+          "not shown. *double/book: tiles and footprints* gives the listings' double "
+          "arithmetic the fast exact image's tiles and footprints (`RenderBookTiles` in "
+          "`bench/ladder.h`), so that the price of exactness itself can be read apart from the "
+          "price of the algorithm (\"The main ratios\").\n\n";
+    LadderTable(md, r.ladder_figure, r.machine.logical_cpus);
     ThreadsNote(md, r.ladder_figure);
     md << "\n## The ladder, 2,000 spheres at " << r.spheres_ladder_size << " x "
        << r.spheres_ladder_size << "\n\n"
@@ -625,30 +672,41 @@ std::string Markdown(const Results& r, const Options& options) {
           "spheres of radius 0.2 to 1, centers within 30 units of the axis in x and y and "
           "40 to 90 away in z, overlaps allowed, every number with 17 significant digits. "
           "Here the listing tests 2,000 spheres per pixel, and the footprints leave a few.\n\n";
-    LadderTable(md, r.ladder_spheres);
+    LadderTable(md, r.ladder_spheres, r.machine.logical_cpus);
     ThreadsNote(md, r.ladder_spheres);
 
     const double whole_ratio = r.whole_exact_1 / r.whole_book_1;
     const double whole_threads = r.whole_book_1 / r.whole_book_2;
     const double book_threads = r.book_1 / r.book_2, exact_threads = r.exact_1 / r.exact_2;
+    // The same tiles and footprints in double and in exact: exactness alone.
+    const auto same_algorithm = [](const std::vector<LadderRow>& rows) {
+        return MsOf(rows, "exact: + footprints") / MsOf(rows, "double/book: tiles and footprints");
+    };
     md << "\n## The main ratios\n\n"
-       << "What the exact image costs against double/book, each on one thread, and what a "
-          "second thread saves (below 1x, a ratio of times: the exact image takes that "
-          "fraction of double/book's time). This run:\n\n"
+       << "What the exact image costs against double/book, each on one thread, with and without "
+          "the same tiles and footprints, and what a second thread saves (below 1x, a ratio of "
+          "times: the exact image takes that fraction of the other's time; a two-thread ratio "
+          "above the hardware threads' count is not shown). This run:\n\n"
        << "| measured | ratio |\n|---|---:|\n"
        << "| exact / double/book, one thread each, Figure 2-10 at " << r.ladder_size
        << ", in-process | " << Ratio(fig_exact / fig_book) << " |\n"
        << "| exact / double/book, one thread each, whole `-o` PPM runs of the 2,000 spheres at "
        << r.whole_size << " (" << Ms(r.whole_exact_1) << " ms / " << Ms(r.whole_book_1) << " ms) | "
        << Ratio(whole_ratio) << " |\n"
+       << "| exact: + footprints / double/book: tiles and footprints (the same tiles and "
+          "footprints; exactness alone), Figure 2-10 at "
+       << r.ladder_size << ", in-process | " << Ratio(same_algorithm(r.ladder_figure)) << " |\n"
+       << "| the same, 2,000 spheres at " << r.spheres_ladder_size << ", in-process | "
+       << Ratio(same_algorithm(r.ladder_spheres)) << " |\n"
        << "| double/book, two threads against one, Figure 2-10 at " << r.threads_size
        << ", in-process (" << Ms(r.book_1) << " ms / " << Ms(r.book_2) << " ms) | "
-       << Ratio(book_threads) << " |\n"
+       << ThreadsRatio(book_threads, r.machine.logical_cpus) << " |\n"
        << "| exact, two threads against one, Figure 2-10 at " << r.threads_size << ", in-process ("
-       << Ms(r.exact_1) << " ms / " << Ms(r.exact_2) << " ms) | " << Ratio(exact_threads) << " |\n"
+       << Ms(r.exact_1) << " ms / " << Ms(r.exact_2) << " ms) | "
+       << ThreadsRatio(exact_threads, r.machine.logical_cpus) << " |\n"
        << "| double/book, two threads against one, whole `-o` runs of the 2,000 spheres at "
        << r.whole_size << " (" << Ms(r.whole_book_1) << " ms / " << Ms(r.whole_book_2) << " ms) | "
-       << Ratio(whole_threads) << " |\n\n"
+       << ThreadsRatio(whole_threads, r.machine.logical_cpus) << " |\n\n"
        << "Whole runs are the program from start to exit (`chapter02_basic SCENE -o FILE.ppm "
           "--size "
        << r.whole_size << "x" << r.whole_size
@@ -676,7 +734,8 @@ std::string Markdown(const Results& r, const Options& options) {
        << "The views of [views.md](views.md) on Figure 2-10 at " << r.views_size << " x "
        << r.views_size
        << ", one thread, in-process. Exact lets the image's filter decide the signs and "
-          "encloses depth's root in long double, GMP for the rest (views.md, \"Under "
+          "encloses depth's root in long double, GMP for the rest; the discriminant's levels are "
+          "made in GMP for every pixel a sphere covers (views.md, \"Under "
           "`--precision exact`, fast\").\n\n"
        << "| view | double/book ms | exact ms | exact / double/book |\n|---|---:|---:|---:|\n";
     for (const auto& [name, book, exact] : r.views)
@@ -686,8 +745,9 @@ std::string Markdown(const Results& r, const Options& options) {
 
     md << "## Cost as the work grows\n\n"
        << "One thread. \"exact, no footprints\" is the fast exact image with every tile testing "
-          "every sphere (`FastExactSteps{false, false}`); the listings have no footprints, "
-          "since leaving a sphere out of a double render could change a rounded pixel.\n\n"
+          "every sphere (`FastExactSteps{false, false}`). The listings' series have no "
+          "footprints: leaving a sphere out of a double render can change a rounded pixel "
+          "(the ladder's *double/book: tiles and footprints* counts how many).\n\n"
        << "![Time against canvas pixels](images/perf_pixels.svg)\n\n"
        << SeriesTable(
               r.by_pixels, "pixels (Figure 2-10)",
@@ -708,16 +768,10 @@ std::string Markdown(const Results& r, const Options& options) {
        << " hardware threads. Each thread count renders into a canvas of its own, and the "
           "threads are kept between renders (`WorkerPool` in `parallel/render_parallel.cpp`). Each "
           "thread takes a contiguous share of the bands (of columns for Listing 2-2, of tile rows "
-          "for the exact image) and, its own done, helps "
-          "another from the far end of that one (`parallel/work_shares.h`). Handed out one band at "
-          "a time, "
-          "neighbouring bands went to both threads, and the exact image, whose frame is a few "
-          "milliseconds, ran no faster on two threads than on one: timed inside the render, "
-          "each thread was busy as long as one thread alone, for half the bands. Writing each "
-          "band into a buffer of the thread's own instead of the canvas made it scale, and so "
-          "do contiguous shares; bands dealt out in turn, the same ones to each thread every "
-          "frame, did not. Why the canvas costs this when neighbouring bands are on two cores "
-          "is not established.\n\n"
+          "for the exact image) and, its own done, helps another from the far end of that one "
+          "(`parallel/work_shares.h`), so that neighbouring bands are written by one core. A "
+          "speed-up above the hardware threads' count is not shown: its cause is not measured "
+          "here.\n\n"
        << SeriesTable(
               r.by_threads, "threads", [](double x) { return Fixed(x, 0); }, "x");
 
@@ -736,8 +790,10 @@ std::string Markdown(const Results& r, const Options& options) {
 
     md << "\n## The images are the same\n\n"
        << "Each step's image against its reference: Listing 2-2 in double/book on one thread "
-          "for the double steps, `RenderExact` for the exact ones. `tests/test_performance_doc."
-          "cpp` renders every row again and fails when a count changes.\n\n"
+          "for the double steps, `RenderExact` for the exact ones. *double/book: tiles and "
+          "footprints* may differ where rounding gives a sphere a root that its exact footprint "
+          "rules out, or takes one away. `tests/docs/test_performance_doc.cpp` renders every "
+          "row again and fails when a count changes.\n\n"
        << "| step | scene | size | pixels that differ from the reference |\n|---|---|---|---:|\n";
     for (const ImageClaim& c : r.claims)
         md << "| " << c.step << " | " << c.scene << " | " << c.Cw << " x " << c.Ch << " | "

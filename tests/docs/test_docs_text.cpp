@@ -103,3 +103,40 @@ TEST_CASE("docs text: every FILE.md, \"SECTION\" reference names a section of th
     }
     CHECK(references > 20);
 }
+
+TEST_CASE("docs text: every ratio quoted outside the generated pages is one of theirs") {
+    // accuracy.md and performance.md are written by the benchmarks in one run each; a ratio
+    // such as 0.18x anywhere else must be one they print, so that it drifts with them.
+    const std::string generated =
+        Slurp(kRoot / "docs/accuracy.md") + Slurp(kRoot / "docs/performance.md");
+    const std::regex ratio(R"((^|[^\w.])(\d+\.\d+)x\b)");
+    int quoted = 0;
+    std::vector<fs::path> pages = {kRoot / "README.md"};
+    for (const auto& entry : fs::directory_iterator(kRoot / "docs"))
+        if (entry.path().extension() == ".md" && entry.path().filename() != "accuracy.md" &&
+            entry.path().filename() != "performance.md")
+            pages.push_back(entry.path());
+    for (const fs::path& page : pages) {
+        const std::string text = Slurp(page);
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), ratio);
+             it != std::sregex_iterator(); ++it) {
+            const std::string value = (*it)[2].str() + "x";
+            CAPTURE(page.filename().string());
+            CAPTURE(value);
+            CHECK(std::regex_search(
+                generated,
+                std::regex("(^|[^\\w.])" + std::regex_replace(value, std::regex(R"(\.)"), R"(\.)") +
+                           "\\b")));
+            ++quoted;
+        }
+    }
+    CHECK(quoted >= 3); // the README's 1.43x, 0.18x and 0.09x at least
+    // The README's wrong-pixel counts are the accuracy page's.
+    const std::string readme = Slurp(kRoot / "README.md");
+    std::smatch m;
+    REQUIRE(std::regex_search(readme, m, std::regex(R"(gets up to (\d+) of (\d+)\s+pixels)")));
+    CHECK(generated.find("double/book's " + m[1].str()) != std::string::npos);
+    CHECK(generated.find(m[2].str()) != std::string::npos);
+    REQUIRE(std::regex_search(readme, m, std::regex(R"(the stable one at most (\d+))")));
+    CHECK(generated.find("at most " + m[1].str() + " pixels") != std::string::npos);
+}
