@@ -11,9 +11,9 @@ set(test_sources
   exact/test_decimal_exact.cpp exact/test_exact.cpp exact/test_exact_cost.cpp
   exact/test_exact_fast.cpp exact/test_exact_views.cpp exact/test_extreme_scenes.cpp
   variants/test_precision.cpp variants/test_probe.cpp variants/test_views.cpp
-  diagrams/test_diagram.cpp
-  diagrams/test_diagram_picture.cpp
-  program/test_command_line.cpp program/test_live.cpp program/test_scene_file.cpp
+  diagrams/test_diagram.cpp diagrams/test_diagram_picture.cpp
+  program/test_command_line.cpp program/test_file_watch.cpp program/test_live.cpp
+  program/test_scene_file.cpp
   common/test_image_file.cpp common/test_wrap.cpp
   docs/test_accuracy_doc.cpp docs/test_docs_map.cpp docs/test_docs_pictures.cpp
   docs/test_docs_text.cpp docs/test_performance_doc.cpp)

@@ -1,17 +1,14 @@
 #pragma once
 // The window's live controls, apart from SDL so that tests can check them:
-// which variant a key switches to, the title, the strip's lines, and the
-// watch on the scene file.
+// which variant a key switches to, the title and the strip's lines.
 
 #include "chapter02_basic/scene.h"
 #include "chapter02_basic/variants/probe.h"
 #include "chapter02_basic/variants/variant.h"
 #include "chapter02_basic/variants/views.h"
 
-#include <chrono>
 #include <optional>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace cgfs {
@@ -45,31 +42,5 @@ std::vector<std::string> StripLines(const StripState& state);
 // always agree): C, V, the field of view, and for the sphere TraceRay chose a, b, c,
 // the discriminant, t1, t2 and the color, or the background.
 std::vector<std::string> StripProbe(const ProbeReport& report);
-
-// Watches a file for a change that has settled: rewritten in place, replaced by
-// rename, deleted and created again. Poll() says true once per settled change,
-// when the file has stayed the same for `settle` and exists.
-class FileWatch {
-  public:
-    using Clock = std::chrono::steady_clock;
-    explicit FileWatch(std::string path, Clock::duration settle = std::chrono::milliseconds(100));
-    bool Poll(Clock::time_point now = Clock::now());
-
-  private:
-    struct Signature {
-        bool exists = false;
-        dev_t dev = 0;
-        ino_t ino = 0;
-        off_t size = 0;
-        long mtime_s = 0, mtime_ns = 0;
-        friend bool operator==(const Signature&, const Signature&) = default;
-    };
-    Signature Read() const;
-
-    std::string path_;
-    Clock::duration settle_;
-    Signature loaded_, seen_;
-    Clock::time_point seen_at_;
-};
 
 } // namespace cgfs

@@ -2,6 +2,7 @@
 
 #include "chapter02_basic/diagrams/diagram_picture.h"
 #include "chapter02_basic/program/app.h"
+#include "chapter02_basic/program/file_watch.h"
 #include "chapter02_basic/program/live.h"
 #include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/variants/probe.h"

@@ -71,24 +71,6 @@ void RingTangents(Canvas& canvas, const std::vector<std::vector<std::pair<int, i
                 }
 }
 
-// The same spheres, each colored with its index, so that TraceRay itself says
-// which sphere it chose: the background (white) is never an index below 2^24 - 1.
-Scene IndexedScene(const Scene& scene) {
-    Scene indexed = scene;
-    indexed.background_color = {255, 255, 255};
-    for (std::size_t i = 0; i < indexed.spheres.size(); ++i)
-        indexed.spheres[i].color = {static_cast<std::uint8_t>(i & 255),
-                                    static_cast<std::uint8_t>((i >> 8) & 255),
-                                    static_cast<std::uint8_t>((i >> 16) & 255)};
-    return indexed;
-}
-
-int IndexOf(Color c) {
-    if (c == Color{255, 255, 255})
-        return -1;
-    return c.r | (c.g << 8) | (c.b << 16);
-}
-
 // Every pixel, Listing 2-2's order within a column, the columns on control's threads
 // (ForEachColumn honors its cancel); f(worker, x, y) may only write pixel (x, y).
 template <typename F> void ForEachPixel(int Cw, int Ch, const RenderControl& control, F&& f) {
@@ -172,20 +154,9 @@ void RenderRoundedView(View view, const Scene& scene, Canvas& canvas, ViewStats*
     const T inf = std::numeric_limits<T>::infinity();
     const Vec3<T> O(0, 0, 0);
     if (view == View::depth) {
-        const Scene indexed = IndexedScene(scene);
+        // The probe's closest_t: Listing 2-4's choice, kept with the root it chose.
         const auto closest_t = [&](int x, int y) {
-            const Vec3<T> D = CanvasToViewport<T>(x, y, Cw, Ch, scene);
-            const int chosen = IndexOf(TraceRay<T, Formula>(O, D, T(1), inf, indexed));
-            if (chosen < 0)
-                return std::numeric_limits<double>::infinity();
-            // The root TraceRay kept: the chosen sphere's smallest in [t_min, t_max] (Listing 2-4).
-            const auto [t1, t2] =
-                Formula::IntersectRaySphere(O, D, scene.spheres[static_cast<std::size_t>(chosen)]);
-            T kept = inf;
-            for (const T t : {t1, t2})
-                if (T(1) <= t && t <= inf && t < kept)
-                    kept = t;
-            return static_cast<double>(kept);
+            return static_cast<double>(ProbePixel<T, Formula>(scene, Cw, Ch, x, y).closest_t);
         };
         PaintDepth(
             scene, canvas, stats, control,
