@@ -102,27 +102,19 @@ StudyOptions ParseOptions(int argc, char** argv) {
 }
 
 struct StudyScene {
-    std::string name;   // the file's stem, or figure_2_10
-    std::string source; // the file, relative to the repository, for links
-    std::string header; // the file's leading comment: what it stresses, what to look for
-    Scene scene;
+    std::string name;     // the file's stem, or figure_2_10
+    std::string source;   // the file, relative to the repository, for links
+    std::string header;   // the file's leading comment: what it stresses, what to look for
+    WrittenScene written; // the file's numbers as written; the built-in scene's doubles
     int size;
-    std::optional<SceneDecimals> decimals; // the file's numbers as written; none built in
-    const SceneDecimals* Written() const { return decimals ? &*decimals : nullptr; }
 };
 
 std::string HeaderComment(const fs::path& path);
 
 // A scene file, its doubles and its numbers as written.
 StudyScene LoadStudyScene(const fs::path& file, int size) {
-    ScenePlaces places;
-    const Scene scene = LoadSceneFile(file.string(), &places);
-    return {file.stem().string(),
-            "chapter02_basic/scenes/extreme/" + file.filename().string(),
-            HeaderComment(file),
-            scene,
-            size,
-            DecimalsOf(places)};
+    return {file.stem().string(), "chapter02_basic/scenes/extreme/" + file.filename().string(),
+            HeaderComment(file), LoadWrittenScene(file.string()), size};
 }
 
 // The leading '#' lines of a scene file, without the '#'.
@@ -140,7 +132,7 @@ std::vector<StudyScene> LoadScenes(const StudyOptions& options) {
     std::vector<StudyScene> scenes;
     scenes.push_back({"figure_2_10", "chapter02_basic/scene.h",
                       "The scene of Figure 2-10, built in: the book's image, Figure 2-11.\n",
-                      Figure2_10Scene(), options.default_size, std::nullopt});
+                      Figure2_10Scene(), options.default_size});
     std::error_code error;
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(options.scenes_dir, error))
@@ -207,8 +199,7 @@ constexpr std::size_t kWrongListed = 8;
 
 double Milliseconds(const Variant& variant, const StudyScene& study, Canvas& canvas, int threads) {
     const auto start = std::chrono::steady_clock::now();
-    RenderVariant(variant, study.scene, canvas, RenderControl{threads, nullptr, nullptr},
-                  study.Written());
+    RenderVariant(variant, study.written, canvas, RenderControl{threads, nullptr, nullptr});
     const auto stop = std::chrono::steady_clock::now();
     return std::chrono::duration<double, std::milli>(stop - start).count();
 }
@@ -232,16 +223,16 @@ Scene RoundedToFloat(Scene scene) {
 void RenderExactImages(SceneResult& result) {
     const StudyScene& study = result.scene;
     result.exact.emplace(study.size, study.size);
-    RenderExact(study.scene, *result.exact, &result.exact_stats, {}, study.Written());
+    RenderExact(study.written, *result.exact, &result.exact_stats, {});
     Canvas fast(study.size, study.size);
-    RenderExactFast(study.scene, fast, &result.fast_stats, {}, study.Written());
+    RenderExactFast(study.written, fast, &result.fast_stats, {});
     if (DifferingPixels(fast, *result.exact) != 0)
         throw std::logic_error(study.name + ": the fast exact image is not the exact image");
     result.exact_of_doubles.emplace(study.size, study.size);
-    RenderExact(study.scene, *result.exact_of_doubles);
-    if (!CheckRange({Precision::float_, Quadratic::book}, study.scene)) {
+    RenderExact(study.written.scene, *result.exact_of_doubles);
+    if (!CheckRange({Precision::float_, Quadratic::book}, study.written.scene)) {
         result.exact_of_floats.emplace(study.size, study.size);
-        RenderExact(RoundedToFloat(study.scene), *result.exact_of_floats);
+        RenderExact(RoundedToFloat(study.written.scene), *result.exact_of_floats);
     }
 }
 
@@ -250,7 +241,7 @@ SceneResult Measure(const StudyScene& study, int reps, int threads, ProgressLine
     SceneResult result{study, {}, {}, {}, {}, {}, {}};
     for (const Variant& variant : AllVariants())
         result.measurements.push_back(
-            {variant, CheckRange(variant, study.scene), 0, 0, 0, 0, 0, {}, {}});
+            {variant, CheckRange(variant, study.written.scene), 0, 0, 0, 0, 0, {}, {}});
 
     // One warm-up each, then the variants take turns, so that the machine's other load
     // falls on all of them alike and their ratios stay fair.
@@ -308,7 +299,7 @@ struct NearestTie {
 
 // Of the scene as written, which the exact image renders.
 NearestTie Nearest(const StudyScene& study, int x, int y) {
-    const ExactNumbers n = NumbersOf(study.scene, study.Written());
+    const ExactNumbers n = NumbersOf(study.written);
     const int Cw = study.size, Ch = study.size;
     const mpq_class D[3] = {mpq_class(x) * n.Vw / Cw, mpq_class(y) * n.Vh / Ch, n.d};
     NearestTie nearest;

@@ -19,21 +19,21 @@ namespace {
 
 const Variant kBook{Precision::double_, Quadratic::book};
 
-template <int threads> void Book(const Scene& scene, Canvas& canvas, const SceneDecimals*) {
+template <int threads> void Book(const WrittenScene& scene, Canvas& canvas) {
     RenderVariant(kBook, scene, canvas, RenderControl{threads, nullptr, nullptr});
 }
 
-void BookTiles(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
-    RenderBookTiles(scene, canvas, decimals);
+void BookTiles(const WrittenScene& scene, Canvas& canvas) {
+    RenderBookTiles(scene, canvas);
 }
 
-void Reference(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
-    RenderExact(scene, canvas, nullptr, {}, decimals);
+void Reference(const WrittenScene& scene, Canvas& canvas) {
+    RenderExact(scene, canvas);
 }
 
 template <bool footprints, bool convex_tiles, int lanes, int threads>
-void Fast(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
-    RenderExactFast(scene, canvas, nullptr, RenderControl{threads, nullptr, nullptr}, decimals,
+void Fast(const WrittenScene& scene, Canvas& canvas) {
+    RenderExactFast(scene, canvas, nullptr, RenderControl{threads, nullptr, nullptr},
                     FastExactSteps{footprints, convex_tiles, lanes});
 }
 
@@ -75,10 +75,11 @@ const LadderStep& LadderStepNamed(const std::string& name) {
     throw std::invalid_argument("no ladder step is named '" + name + "'");
 }
 
-void RenderBookTiles(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
+void RenderBookTiles(const WrittenScene& written, Canvas& canvas) {
+    const Scene& scene = written.scene;
     constexpr int kTile = 8;
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
-    const ExactNumbers numbers = NumbersOf(scene, decimals);
+    const ExactNumbers numbers = NumbersOf(written);
     std::vector<Footprint> footprints;
     for (const auto& sphere : numbers.spheres)
         footprints.push_back(FootprintOf(sphere, numbers.Vw, numbers.Vh, numbers.d, Cw, Ch));
@@ -101,10 +102,9 @@ void RenderBookTiles(const Scene& scene, Canvas& canvas, const SceneDecimals* de
         }
 }
 
-void RenderReference(const LadderStep& step, const Scene& scene, Canvas& canvas,
-                     const SceneDecimals* decimals) {
+void RenderReference(const LadderStep& step, const WrittenScene& scene, Canvas& canvas) {
     if (step.exact)
-        RenderExact(scene, canvas, nullptr, {}, decimals);
+        RenderExact(scene, canvas);
     else
         RenderVariant(kBook, scene, canvas);
 }

@@ -93,17 +93,13 @@ Options ParseOptions(int argc, char** argv) {
     return options;
 }
 
-// A scene and its numbers as written, which the exact image takes.
-struct Written {
+// A scene as written, which the exact image takes, and the name the page gives it.
+struct Written : WrittenScene {
     std::string name;
-    Scene scene;
-    SceneDecimals decimals;
 };
 
 Written Loaded(const fs::path& file) {
-    ScenePlaces places;
-    Scene scene = LoadSceneFile(file.string(), &places);
-    return {file.stem().string(), scene, DecimalsOf(places)};
+    return {LoadWrittenScene(file.string()), file.stem().string()};
 }
 
 // n spheres, none overlapping another, from a fixed seed: radius 0.2 to 1, centers within
@@ -125,8 +121,9 @@ Written NonOverlapping(int n) {
             balls.push_back(b);
     }
     // Built here rather than parsed: 10,000 spheres exceed a scene file's 1 MiB.
-    Written s{std::to_string(n) + " spheres", Scene{}, {}};
-    s.decimals = {*ParseDecimal("1"), *ParseDecimal("1"), *ParseDecimal("1"), {}};
+    Written s{
+        {Scene{}, SceneDecimals{*ParseDecimal("1"), *ParseDecimal("1"), *ParseDecimal("1"), {}}},
+        std::to_string(n) + " spheres"};
     for (std::size_t i = 0; i < balls.size(); ++i) {
         const double values[4] = {balls[i].x, balls[i].y, balls[i].z, balls[i].r};
         std::array<Decimal, 4> written;
@@ -140,7 +137,7 @@ Written NonOverlapping(int n) {
         const auto channel = [](std::size_t v) { return static_cast<std::uint8_t>(v % 256); };
         s.scene.spheres.push_back(
             {{read[0], read[1], read[2]}, read[3], {channel(i * 37), channel(i * 91), 200}});
-        s.decimals.spheres.push_back(written);
+        s.decimals->spheres.push_back(written);
     }
     return s;
 }
@@ -201,16 +198,14 @@ const Variant kStable{Precision::double_, Quadratic::stable};
 std::function<void()> Renders(const Variant& variant, const Written& s, Canvas& canvas,
                               int threads) {
     return [&variant, &s, &canvas, threads] {
-        RenderVariant(variant, s.scene, canvas, RenderControl{threads, nullptr, nullptr},
-                      &s.decimals);
+        RenderVariant(variant, s, canvas, RenderControl{threads, nullptr, nullptr});
     };
 }
 
 std::function<void()> RendersFast(const Written& s, Canvas& canvas, int threads,
                                   FastExactSteps steps = {}) {
     return [&s, &canvas, threads, steps] {
-        RenderExactFast(s.scene, canvas, nullptr, RenderControl{threads, nullptr, nullptr},
-                        &s.decimals, steps);
+        RenderExactFast(s, canvas, nullptr, RenderControl{threads, nullptr, nullptr}, steps);
     };
 }
 
@@ -351,7 +346,7 @@ void MeasureLadder(const Written& s, int size, int reps, std::vector<LadderRow>&
     std::vector<Canvas> canvases(Ladder().size(), Canvas(size, size));
     std::vector<std::function<void()>> contenders;
     for (std::size_t i = 0; i < Ladder().size(); ++i)
-        contenders.push_back([&, i] { Ladder()[i].render(s.scene, canvases[i], &s.decimals); });
+        contenders.push_back([&, i] { Ladder()[i].render(s, canvases[i]); });
     const std::vector<double> ms = Medians(contenders, reps);
     for (std::size_t i = 0; i < Ladder().size(); ++i)
         rows.push_back({&Ladder()[i], ms[i]});
@@ -360,8 +355,8 @@ void MeasureLadder(const Written& s, int size, int reps, std::vector<LadderRow>&
         if (step.name == "double/book" || step.name == "exact: reference")
             continue; // the references themselves
         Canvas reference(claim_size, claim_size), image(claim_size, claim_size);
-        RenderReference(step, s.scene, reference, &s.decimals);
-        step.render(s.scene, image, &s.decimals);
+        RenderReference(step, s, reference);
+        step.render(s, image);
         claims.push_back(
             {step.name, s.name, claim_size, claim_size, DifferingPixels(reference, image)});
     }
@@ -420,9 +415,7 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
     for (View view : {View::discriminant, View::regions, View::depth}) {
         Canvas a(r.views_size, r.views_size), b(r.views_size, r.views_size);
         const auto paints = [&, view](const Variant& variant, Canvas& canvas) {
-            return [&, view] {
-                RenderView(view, variant, figure.scene, canvas, nullptr, {}, &figure.decimals);
-            };
+            return [&, view] { RenderView(view, variant, figure, canvas, nullptr, {}); };
         };
         const std::vector<double> ms = Medians(
             {paints(kBook, a), paints(Variant{Precision::exact, Quadratic::book}, b)}, reps);

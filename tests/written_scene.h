@@ -1,6 +1,6 @@
 #pragma once
-// A scene with its numbers as written, which the exact image takes: parsed from text or
-// loaded from a file; and the scene files of a folder, in name order, and of the chapter.
+// A scene as written, which the exact image takes, parsed from text or loaded from a file;
+// and the scene files of a folder, in name order, and of the chapter.
 
 #include "chapter02_basic/program/scene_file.h"
 
@@ -9,21 +9,12 @@
 #include <string>
 #include <vector>
 
-struct Written {
-    cgfs::Scene scene;
-    cgfs::SceneDecimals decimals;
-};
-
-inline Written Parsed(const std::string& text) {
-    cgfs::ScenePlaces places;
-    cgfs::Scene scene = cgfs::ParseScene(text, "test.scene", &places);
-    return {scene, cgfs::DecimalsOf(places)};
+inline cgfs::WrittenScene Parsed(const std::string& text) {
+    return cgfs::ParseWrittenScene(text, "test.scene");
 }
 
-inline Written Loaded(const std::filesystem::path& file) {
-    cgfs::ScenePlaces places;
-    cgfs::Scene scene = cgfs::LoadSceneFile(file.string(), &places);
-    return {scene, cgfs::DecimalsOf(places)};
+inline cgfs::WrittenScene Loaded(const std::filesystem::path& file) {
+    return cgfs::LoadWrittenScene(file.string());
 }
 
 inline std::vector<std::filesystem::path> ScenesIn(const std::string& dir) {

@@ -267,7 +267,9 @@ mpq_class Written(const Decimal& decimal, double v, const std::string& what) {
 
 } // namespace
 
-ExactNumbers NumbersOf(const Scene& scene, const SceneDecimals* decimals) {
+ExactNumbers NumbersOf(const WrittenScene& written) {
+    const Scene& scene = written.scene;
+    const SceneDecimals* decimals = written.decimals ? &*written.decimals : nullptr;
     CheckExactScene(scene);
     if (decimals != nullptr && decimals->spheres.size() != scene.spheres.size())
         throw std::invalid_argument("the scene's decimals are not its numbers: " +

@@ -4,6 +4,7 @@
 
 #include "chapter02_basic/exact/decimal.h"
 #include "chapter02_basic/exact/stages.h"
+#include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/scene.h"
 
 #include <gmpxx.h>
@@ -49,7 +50,7 @@ struct ExactNumbers {
 
 // Throws std::invalid_argument as CheckExactScene does, and unless the decimals are those of
 // the scene: one set per sphere, each decimal's nearest double the scene's.
-ExactNumbers NumbersOf(const Scene& scene, const SceneDecimals* decimals = nullptr);
+ExactNumbers NumbersOf(const WrittenScene& written);
 
 // The scene's numbers and the canvas's ray steps Vw / Cw, Vh / Ch as rationals.
 class ExactScene {

@@ -23,10 +23,10 @@ Color ColorOf(const Scene& scene, int sphere) {
 
 // Listing 2-2's loops and PutPixel, the columns shared among threads, one tracer each;
 // the filter first, GMP only for what no stage decides.
-void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
-                 const RenderControl& control, const SceneDecimals* decimals) {
-    Scene scene = all_spheres;
-    const ExactNumbers numbers = NumbersWithoutRepeats(scene, decimals);
+void RenderExact(const WrittenScene& written, Canvas& canvas, ExactStats* stats,
+                 const RenderControl& control) {
+    Scene scene;
+    const ExactNumbers numbers = NumbersWithoutRepeats(written, scene);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     std::vector<ExactStagedTracer> tracers(static_cast<std::size_t>(std::max(1, control.threads)),
                                            ExactStagedTracer(scene, numbers, Cw, Ch));
@@ -48,22 +48,22 @@ void RenderExact(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
 }
 
 // Listing 2-2's loops and PutPixel, every pixel settled in GMP.
-void RenderExactUnfiltered(const Scene& scene, Canvas& canvas, const SceneDecimals* decimals) {
+void RenderExactUnfiltered(const WrittenScene& written, Canvas& canvas) {
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
-    const ExactScene exact(NumbersOf(scene, decimals), Cw, Ch);
-    ForEachCanvasPixel(
-        Cw, Ch, [&](int x, int y) { canvas.PutPixel(x, y, ColorOf(scene, exact.Trace(x, y))); });
+    const ExactScene exact(NumbersOf(written), Cw, Ch);
+    ForEachCanvasPixel(Cw, Ch, [&](int x, int y) {
+        canvas.PutPixel(x, y, ColorOf(written.scene, exact.Trace(x, y)));
+    });
 }
 
-ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y,
-                         const SceneDecimals* decimals) {
-    const ExactScene exact(NumbersOf(scene, decimals), Cw, Ch);
+ExactTrace TraceRayExact(const WrittenScene& written, int Cw, int Ch, int x, int y) {
+    const ExactScene exact(NumbersOf(written), Cw, Ch);
     ExactRoot root;
     ExactTrace trace;
     trace.sphere = exact.Trace(x, y, &root);
     trace.t =
         trace.sphere < 0 ? std::numeric_limits<long double>::infinity() : RoundToLongDouble(root);
-    trace.color = ColorOf(scene, trace.sphere);
+    trace.color = ColorOf(written.scene, trace.sphere);
     return trace;
 }
 

@@ -2,9 +2,8 @@
 // The exact image (docs/exact.md): Listing 2-2 and 2-4 with every decision
 // mathematically true for the scene as written and the exact rays of E1..E3.
 
-#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/parallel/render_control.h"
-#include "chapter02_basic/scene.h"
 #include "common/canvas.h"
 
 #include <cstdint>
@@ -19,18 +18,17 @@ struct ExactStats {
     std::uint64_t by_footprint = 0; // RenderExactFast: background with no sphere to test
 };
 
-// The exact image: every decision true for the scene's numbers as written (`decimals`, as
-// the scene file has them; without them, the scene's doubles) and the exact rays
+// The exact image: every decision true for the scene's numbers as written (WrittenScene: as
+// the scene file has them; without a file, the scene's doubles) and the exact rays
 // D = (C_x Vw / Cw, C_y Vh / Ch, d) as rationals, O = 0, t in [1, inf). A filter
 // with a proven error bound decides most pixels; GMP rationals settle the rest.
 // Throws std::invalid_argument for a scene with a non-finite value or d <= 0, or with
 // decimals that are not its own (NumbersOf).
-void RenderExact(const Scene& scene, Canvas& canvas, ExactStats* stats = nullptr,
-                 const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
+void RenderExact(const WrittenScene& scene, Canvas& canvas, ExactStats* stats = nullptr,
+                 const RenderControl& control = {});
 
 // The same decisions, every one made in GMP rationals, no filter (for the cross-check).
-void RenderExactUnfiltered(const Scene& scene, Canvas& canvas,
-                           const SceneDecimals* decimals = nullptr);
+void RenderExactUnfiltered(const WrittenScene& scene, Canvas& canvas);
 
 // One pixel: the index of the sphere TraceRay would truly choose (-1: background),
 // its t rounded to the nearest long double (inf when none), and the color.
@@ -40,7 +38,6 @@ struct ExactTrace {
     long double t = 0;
     Color color;
 };
-ExactTrace TraceRayExact(const Scene& scene, int Cw, int Ch, int x, int y,
-                         const SceneDecimals* decimals = nullptr);
+ExactTrace TraceRayExact(const WrittenScene& scene, int Cw, int Ch, int x, int y);
 
 } // namespace cgfs

@@ -35,8 +35,9 @@ int ExactStagedTracer::Settle(int x, int y) {
     return exact_.Trace(x, y, contenders_);
 }
 
-ExactNumbers NumbersWithoutRepeats(Scene& scene, const SceneDecimals* decimals) {
-    ExactNumbers numbers = NumbersOf(scene, decimals);
+ExactNumbers NumbersWithoutRepeats(const WrittenScene& written, Scene& scene) {
+    ExactNumbers numbers = NumbersOf(written);
+    scene = written.scene;
     std::set<std::array<mpq_class, 4>> seen;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < scene.spheres.size(); ++i)

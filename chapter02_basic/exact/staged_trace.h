@@ -59,9 +59,9 @@ class ExactStagedTracer {
     ExactStageStats stats_;
 };
 
-// NumbersOf(scene, decimals), with every sphere that has the center and radius of an earlier
-// one, as written, left out of both: it never wins Listing 2-4's strict < yet ties on every
-// pixel, and ties cost GMP. Throws as NumbersOf does.
-ExactNumbers NumbersWithoutRepeats(Scene& scene, const SceneDecimals* decimals);
+// NumbersOf(written), with every sphere that has the center and radius of an earlier one, as
+// written, left out of both the numbers and `kept` (the scene's doubles): it never wins
+// Listing 2-4's strict < yet ties on every pixel, and ties cost GMP. Throws as NumbersOf does.
+ExactNumbers NumbersWithoutRepeats(const WrittenScene& written, Scene& kept);
 
 } // namespace cgfs

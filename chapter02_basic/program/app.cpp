@@ -60,8 +60,7 @@ bool SameFile(const std::string& a, const std::string& b) {
 
 // Renders into a canvas allocated whole before the render and writes it to `output`,
 // whose temporary exists before the render so that an unwritable folder fails at once.
-int RenderToFile(const Options& options, const Scene& scene, const SceneDecimals* decimals,
-                 std::ostream& err) {
+int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream& err) {
     // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
         ImageFileWriter writer(*options.output);
@@ -71,7 +70,7 @@ int RenderToFile(const Options& options, const Scene& scene, const SceneDecimals
         RenderControl control;
         control.threads = options.threads;
         control.progress = [&](double fraction) { progress.Update(fraction); };
-        RenderView(options.view, options.variant, scene, canvas, &stats, control, decimals);
+        RenderView(options.view, options.variant, scene, canvas, &stats, control);
         progress.Clear();
         writer.Write(canvas);
         writer.Commit();
@@ -111,15 +110,17 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         return FinishOutput(out, err);
     }
 
-    Scene scene;
+    // The scene as written: for --precision exact, the file's decimals, not their doubles.
+    WrittenScene written;
     ScenePlaces places;
     try {
-        scene =
-            options.scene_path ? LoadSceneFile(*options.scene_path, &places) : Figure2_10Scene();
+        written = options.scene_path ? LoadWrittenScene(*options.scene_path, &places)
+                                     : WrittenScene(Figure2_10Scene());
     } catch (const SceneError& e) {
         err << e.what() << "\n";
         return 2;
     }
+    const Scene& scene = written.scene;
     if (const auto range_error = CheckRange(options.variant, scene)) {
         err << (options.scene_path ? PrintableName(*options.scene_path) : "chapter02_basic");
         if (const auto place = PlaceOutOfRange(options.variant, scene, places);
@@ -128,15 +129,11 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         err << ": error: " << *range_error << "\n";
         return 2;
     }
-    // The scene as written, for --precision exact: the file's decimals, not their doubles.
-    const std::optional<SceneDecimals> decimals =
-        options.scene_path ? std::optional(DecimalsOf(places)) : std::nullopt;
-    const SceneDecimals* written = decimals ? &*decimals : nullptr;
 
     if (options.probe && !options.diagram) {
         try {
-            PrintProbe(out, scene, options.Cw, options.Ch, options.probe->first,
-                       options.probe->second, options.variant, written);
+            PrintProbe(out, written, options.Cw, options.Ch, options.probe->first,
+                       options.probe->second, options.variant);
         } catch (const PixelOffCanvas& e) {
             err << "chapter02_basic: error: " << e.what() << "\n";
             return 2;
@@ -145,7 +142,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     }
 
     if (!options.output)
-        return show_window(scene, options);
+        return show_window(written, options);
     if (options.scene_path && SameFile(*options.scene_path, *options.output)) {
         err << "chapter02_basic: error: -o '" << PrintableName(*options.output)
             << "' is the scene file being read; writing it would destroy the scene\n";
@@ -171,7 +168,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         }
         return 0;
     }
-    return RenderToFile(options, scene, written, err);
+    return RenderToFile(options, written, err);
 }
 
 } // namespace cgfs

@@ -15,7 +15,7 @@ namespace cgfs {
 
 // Opens the window (failing at once when there is no display), renders the scene
 // into it and shows it until the reader quits; returns the exit status.
-using ShowWindowFn = std::function<int(const Scene&, const Options&)>;
+using ShowWindowFn = std::function<int(const WrittenScene&, const Options&)>;
 
 // The message for a canvas that does not fit in memory.
 std::string OutOfMemoryMessage(int Cw, int Ch);

@@ -597,4 +597,19 @@ Scene LoadSceneFile(const std::string& path, ScenePlaces* places) {
     return ParseScene(text, path, places);
 }
 
+WrittenScene ParseWrittenScene(std::string_view text, const std::string& filename,
+                               ScenePlaces* places) {
+    ScenePlaces own;
+    ScenePlaces& p = places != nullptr ? *places : own;
+    Scene scene = ParseScene(text, filename, &p);
+    return {std::move(scene), DecimalsOf(p)};
+}
+
+WrittenScene LoadWrittenScene(const std::string& path, ScenePlaces* places) {
+    ScenePlaces own;
+    ScenePlaces& p = places != nullptr ? *places : own;
+    Scene scene = LoadSceneFile(path, &p);
+    return {std::move(scene), DecimalsOf(p)};
+}
+
 } // namespace cgfs

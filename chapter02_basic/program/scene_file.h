@@ -1,7 +1,7 @@
 #pragma once
 // Scene files in the chapter's pseudoscene notation (docs/scenes.md).
 
-#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/scene.h"
 
 #include <array>
@@ -47,5 +47,11 @@ Scene LoadSceneFile(const std::string& path, ScenePlaces* places = nullptr);
 // The numbers exactly as the places' texts write them, for --precision exact: the scene
 // as written, which the doubles of Scene only approximate (0.1 is not a double).
 SceneDecimals DecimalsOf(const ScenePlaces& places);
+
+// The scene as written: its doubles and its decimals. Throws as ParseScene and
+// LoadSceneFile do; fills `places` when given.
+WrittenScene ParseWrittenScene(std::string_view text, const std::string& filename,
+                               ScenePlaces* places = nullptr);
+WrittenScene LoadWrittenScene(const std::string& path, ScenePlaces* places = nullptr);
 
 } // namespace cgfs

@@ -40,7 +40,7 @@ std::string NextScreenshotName() {
 
 class WindowLoop {
   public:
-    WindowLoop(const Scene& scene, const Options& options)
+    WindowLoop(const WrittenScene& scene, const Options& options)
         : scene_(scene), options_(options), variant_(options.variant), view_(options.view),
           window_(WindowTitle(variant_, 0), options.Cw, options.Ch),
           canvas_(options.Cw, options.Ch) {
@@ -50,20 +50,8 @@ class WindowLoop {
                 : "Figure 2-10";
         strip_.rays = static_cast<long>(options.Cw) * options.Ch;
         strip_.shown = false;
-        if (options.scene_path) {
+        if (options.scene_path)
             watch_.emplace(*options.scene_path);
-            // The decimals as written, for --precision exact, read with the scene they belong
-            // to; should the file have just turned bad, the scene RunCommandLine read stays.
-            try {
-                ScenePlaces places;
-                Scene read = LoadSceneFile(*options.scene_path, &places);
-                if (!CheckRange(variant_, read)) {
-                    scene_ = std::move(read);
-                    decimals_ = DecimalsOf(places);
-                }
-            } catch (const SceneError&) {
-            }
-        }
     }
     ~WindowLoop() { StopRender(); }
 
@@ -86,7 +74,7 @@ class WindowLoop {
         ShowStrip();
     }
     ProbeReport ProbeOf(int x, int y) const {
-        return Report(scene_, options_.Cw, options_.Ch, x, y, variant_, Decimals());
+        return Report(scene_, options_.Cw, options_.Ch, x, y, variant_);
     }
     // The canvas pixel under screen pixel (Sx, Sy), PutPixel's mapping backwards.
     std::optional<std::pair<int, int>> CanvasPixel(int Sx, int Sy) const {
@@ -96,10 +84,7 @@ class WindowLoop {
         return std::pair{x, y};
     }
 
-    const SceneDecimals* Decimals() const { return decimals_ ? &*decimals_ : nullptr; }
-
-    Scene scene_;
-    std::optional<SceneDecimals> decimals_; // the scene file's numbers as written
+    WrittenScene scene_; // the scene file's doubles and its numbers as written
     const Options& options_;
     Variant variant_;
     View view_;
@@ -135,15 +120,14 @@ void WindowLoop::StartRender() {
     next_view_ = view_;
     render_error_ = nullptr;
     rendering_ = true;
-    render_ = std::thread([this, scene = scene_, decimals = decimals_] {
+    render_ = std::thread([this, scene = scene_] {
         try {
             RenderControl control;
             control.threads = options_.threads;
             control.progress = [this](double f) { progress_ = f; };
             control.cancel = &cancel_;
             const auto start = std::chrono::steady_clock::now();
-            RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control,
-                       decimals ? &*decimals : nullptr);
+            RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control);
             render_ms_ =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
@@ -184,7 +168,8 @@ void WindowLoop::FinishRender() {
 
 void WindowLoop::ShowPicture() {
     if (diagram_) {
-        const Diagram diagram = MakeDiagram(scene_, options_.Cw, options_.Ch, *diagram_, clicked_);
+        const Diagram diagram =
+            MakeDiagram(scene_.scene, options_.Cw, options_.Ch, *diagram_, clicked_);
         if (!diagram_canvas_)
             diagram_canvas_.emplace(options_.Cw, options_.Ch);
         DrawDiagram(diagram, *diagram_canvas_);
@@ -250,13 +235,11 @@ void WindowLoop::Reload() {
     if (!options_.scene_path)
         return;
     try {
-        ScenePlaces places;
-        Scene next = LoadSceneFile(*options_.scene_path, &places);
-        if (const auto range_error = CheckRange(variant_, next))
+        WrittenScene next = LoadWrittenScene(*options_.scene_path);
+        if (const auto range_error = CheckRange(variant_, next.scene))
             throw SceneError(PrintableName(*options_.scene_path) + ": error: " + *range_error);
         StopRender();
         scene_ = std::move(next);
-        decimals_ = DecimalsOf(places);
         strip_.error.clear();
         StartRender();
     } catch (const SceneError& e) {
@@ -283,7 +266,7 @@ int WindowLoop::Run() {
         if (key && event.key == 'g')
             NextDiagram();
         if (key && (event.key == 'p' || event.key == 'f' || event.key == 'v')) {
-            const Variant next_variant = event.key == 'p'   ? NextPrecision(variant_, scene_)
+            const Variant next_variant = event.key == 'p'   ? NextPrecision(variant_, scene_.scene)
                                          : event.key == 'f' ? NextQuadratic(variant_)
                                                             : variant_;
             const View next_view = event.key == 'v' ? NextView(view_) : view_;
@@ -371,7 +354,7 @@ std::string FileCommand(const Options& options) {
     return command.append(" -o picture.png");
 }
 
-int ShowWindow(const Scene& scene, const Options& options) {
+int ShowWindow(const WrittenScene& scene, const Options& options) {
     try {
         WindowLoop loop(scene, options);
         return loop.Run();

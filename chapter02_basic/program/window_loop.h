@@ -8,6 +8,6 @@
 namespace cgfs {
 
 // Returns the exit status: 0 when the reader quits, 1 without a display.
-int ShowWindow(const Scene& scene, const Options& options);
+int ShowWindow(const WrittenScene& scene, const Options& options);
 
 } // namespace cgfs

@@ -166,10 +166,10 @@ long double ApproximateRoot(const mpq_class& a, const mpq_class& b, const mpq_cl
 }
 
 // --precision exact: the rays and coefficients as rationals, every decision exact.
-ProbeReport ExactReport(const Scene& scene, int Cw, int Ch, int x, int y,
-                        const SceneDecimals* decimals) {
-    const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y, decimals);
-    const ExactNumbers numbers = NumbersOf(scene, decimals);
+ProbeReport ExactReport(const WrittenScene& written, int Cw, int Ch, int x, int y) {
+    const Scene& scene = written.scene;
+    const ExactTrace trace = TraceRayExact(written, Cw, Ch, x, y);
+    const ExactNumbers numbers = NumbersOf(written);
     // Listing 2-3's and 2-5's lines in rationals, copied: "probe: exact V, a, b, c" checks them.
     const mpq_class Vx = mpq_class(x) * numbers.Vw / Cw;
     const mpq_class Vy = mpq_class(y) * numbers.Vh / Ch;
@@ -261,11 +261,12 @@ void CheckProbeCoordinates(int Cw, int Ch, int x, int y) {
                          std::to_string(y_end - 1));
 }
 
-ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
-                  const SceneDecimals* decimals) {
+ProbeResult Probe(const WrittenScene& written, int Cw, int Ch, int x, int y,
+                  const Variant& variant) {
+    const Scene& scene = written.scene;
     if (variant.precision == Precision::exact) {
         CheckProbeCoordinates(Cw, Ch, x, y);
-        const ExactTrace trace = TraceRayExact(scene, Cw, Ch, x, y, decimals);
+        const ExactTrace trace = TraceRayExact(written, Cw, Ch, x, y);
         return ProbeResult{
             x, y, trace.sphere,
             trace.sphere < 0 ? std::numeric_limits<long double>::infinity() : trace.t, trace.color};
@@ -297,11 +298,12 @@ std::string ProbeSummary(const ProbeResult& r, const Variant& variant) {
     return text + "sphere " + std::to_string(r.sphere) + ", t = " + t;
 }
 
-ProbeReport Report(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
-                   const SceneDecimals* decimals) {
+ProbeReport Report(const WrittenScene& written, int Cw, int Ch, int x, int y,
+                   const Variant& variant) {
+    const Scene& scene = written.scene;
     CheckProbeCoordinates(Cw, Ch, x, y);
     if (variant.precision == Precision::exact)
-        return ExactReport(scene, Cw, Ch, x, y, decimals);
+        return ExactReport(written, Cw, Ch, x, y);
     return WithFormula(variant, [&]<typename T, typename Formula>() {
         return PixelReport(scene, Cw, Ch, ProbePixel<T, Formula>(scene, Cw, Ch, x, y), variant);
     });
@@ -353,9 +355,9 @@ void PrintProbe(std::ostream& out, const ProbeReport& r) {
     Line(out, "color", Num(r.color));
 }
 
-void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
-                const Variant& variant, const SceneDecimals* decimals) {
-    PrintProbe(out, Report(scene, Cw, Ch, x, y, variant, decimals));
+void PrintProbe(std::ostream& out, const WrittenScene& scene, int Cw, int Ch, int x, int y,
+                const Variant& variant) {
+    PrintProbe(out, Report(scene, Cw, Ch, x, y, variant));
 }
 
 } // namespace cgfs

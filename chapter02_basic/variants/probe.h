@@ -4,7 +4,7 @@
 
 #include "chapter02_basic/arithmetic/quadratic_coefficients.h"
 #include "chapter02_basic/canvas_to_viewport.h"
-#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/scene.h"
 #include "chapter02_basic/variants/variant.h"
 #include "common/canvas.h"
@@ -119,9 +119,8 @@ struct ProbeResult {
 };
 
 // The variant's choice for canvas pixel (x, y); throws PixelOffCanvas off the canvas. exact
-// takes the scene as `decimals` write it, as RenderVariant does.
-ProbeResult Probe(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
-                  const SceneDecimals* decimals = nullptr);
+// takes the scene as written, as RenderVariant does.
+ProbeResult Probe(const WrittenScene& scene, int Cw, int Ch, int x, int y, const Variant& variant);
 
 // "C = (0, -150): sphere 0, t = 2.1176470588235294" or "C = (0, 299): background",
 // t with the digits that round-trip in the variant's precision.
@@ -157,9 +156,8 @@ struct ProbeReport {
 };
 
 // The report of canvas pixel (x, y) of a Cw x Ch canvas, in the variant's arithmetic;
-// throws PixelOffCanvas off the canvas. exact takes the scene as `decimals` write it.
-ProbeReport Report(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant,
-                   const SceneDecimals* decimals = nullptr);
+// throws PixelOffCanvas off the canvas. exact takes the scene as written.
+ProbeReport Report(const WrittenScene& scene, int Cw, int Ch, int x, int y, const Variant& variant);
 
 // The report as --probe prints it: one named value a line, the values in one column.
 void PrintProbe(std::ostream& out, const ProbeReport& report);
@@ -167,8 +165,8 @@ void PrintProbe(std::ostream& out, const ProbeReport& report);
 // Prints the probe of canvas pixel (x, y) (the book's centered coordinates)
 // of a Cw x Ch canvas, computed with the variant's arithmetic; one named value
 // a line. Throws PixelOffCanvas, before printing anything, when (x, y) is off the canvas.
-// exact takes the scene as `decimals` write it, as RenderVariant does.
-void PrintProbe(std::ostream& out, const Scene& scene, int Cw, int Ch, int x, int y,
-                const Variant& variant, const SceneDecimals* decimals = nullptr);
+// exact takes the scene as written, as RenderVariant does.
+void PrintProbe(std::ostream& out, const WrittenScene& scene, int Cw, int Ch, int x, int y,
+                const Variant& variant);
 
 } // namespace cgfs

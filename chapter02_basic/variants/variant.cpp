@@ -131,10 +131,11 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
     return std::nullopt;
 }
 
-void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
-                   const RenderControl& control, const SceneDecimals* decimals) {
+void RenderVariant(const Variant& variant, const WrittenScene& written, Canvas& canvas,
+                   const RenderControl& control) {
     if (variant.precision == Precision::exact)
-        return RenderExactFast(scene, canvas, nullptr, control, decimals);
+        return RenderExactFast(written, canvas, nullptr, control);
+    const Scene& scene = written.scene;
     WithFormula(variant, [&]<typename T, typename Formula>() {
         if (control.Plain())
             Render<T, Formula>(scene, canvas);

@@ -3,7 +3,7 @@
 // through TraceRay, and the formula for the roots (docs/precision.md).
 
 #include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
-#include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/parallel/render_control.h"
 #include "chapter02_basic/scene.h"
 #include "chapter02_basic/trace_ray.h"
@@ -83,9 +83,9 @@ std::optional<std::string> CheckRange(const Variant& variant, const Scene& scene
 // Listing 2-2 with the variant's arithmetic. Outside CheckRange the image may be
 // wrong, but nothing crashes.
 // With control, on control.threads threads, with progress and cancel; the image is
-// the same for every thread count. exact renders the scene as `decimals` write it (the
-// scene file's numbers; without them, its doubles); the others take the doubles.
-void RenderVariant(const Variant& variant, const Scene& scene, Canvas& canvas,
-                   const RenderControl& control = {}, const SceneDecimals* decimals = nullptr);
+// the same for every thread count. exact renders the scene as written (the scene file's
+// numbers; a scene built in code, its doubles); the others take the doubles.
+void RenderVariant(const Variant& variant, const WrittenScene& scene, Canvas& canvas,
+                   const RenderControl& control = {});
 
 } // namespace cgfs

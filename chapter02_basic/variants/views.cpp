@@ -239,9 +239,10 @@ std::optional<Region> FilteredRegion(int c, const ExactFilter::Signs& f) {
 
 // `filtered`: the filter decides what it can, as RenderView does; otherwise every decision
 // is made in rationals.
-void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                     const RenderControl& control, const SceneDecimals* decimals, bool filtered) {
-    const ExactNumbers numbers = NumbersOf(scene, decimals);
+void RenderExactView(View view, const WrittenScene& written, Canvas& canvas, ViewStats* stats,
+                     const RenderControl& control, bool filtered) {
+    const Scene& scene = written.scene;
+    const ExactNumbers numbers = NumbersOf(written);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     if (view == View::depth) {
         const ExactScene exact(numbers, Cw, Ch);
@@ -368,10 +369,10 @@ void RenderExactView(View view, const Scene& scene, Canvas& canvas, ViewStats* s
         RingTangents(canvas, tangents);
 }
 
-void RenderErrorView(const Variant& variant, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                     const RenderControl& control, const SceneDecimals* decimals) {
+void RenderErrorView(const Variant& variant, const WrittenScene& scene, Canvas& canvas,
+                     ViewStats* stats, const RenderControl& control) {
     Canvas exact(canvas.Cw(), canvas.Ch());
-    RenderExactFast(scene, exact, nullptr, control, decimals);
+    RenderExactFast(scene, exact, nullptr, control);
     std::atomic<long> differing{0};
     if (variant.precision == Precision::exact) {
         canvas = exact;
@@ -396,9 +397,9 @@ std::string Format(const char* format, double v) {
 
 } // namespace
 
-void RenderExactViewUnfiltered(View view, const Scene& scene, Canvas& canvas, ViewStats* stats,
-                               const SceneDecimals* decimals) {
-    RenderExactView(view, scene, canvas, stats, {}, decimals, false);
+void RenderExactViewUnfiltered(View view, const WrittenScene& scene, Canvas& canvas,
+                               ViewStats* stats) {
+    RenderExactView(view, scene, canvas, stats, {}, false);
 }
 
 std::string Name(View view) {
@@ -472,16 +473,16 @@ Color Faded(Color exact) {
     return {fade(exact.r), fade(exact.g), fade(exact.b)};
 }
 
-void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
-                ViewStats* stats, const RenderControl& control, const SceneDecimals* decimals) {
+void RenderView(View view, const Variant& variant, const WrittenScene& scene, Canvas& canvas,
+                ViewStats* stats, const RenderControl& control) {
     if (view == View::image)
-        return RenderVariant(variant, scene, canvas, control, decimals);
+        return RenderVariant(variant, scene, canvas, control);
     if (view == View::error)
-        return RenderErrorView(variant, scene, canvas, stats, control, decimals);
+        return RenderErrorView(variant, scene, canvas, stats, control);
     if (variant.precision == Precision::exact)
-        return RenderExactView(view, scene, canvas, stats, control, decimals, true);
+        return RenderExactView(view, scene, canvas, stats, control, true);
     WithFormula(variant, [&]<typename T, typename Formula>() {
-        RenderRoundedView<T, Formula>(view, scene, canvas, stats, control);
+        RenderRoundedView<T, Formula>(view, scene.scene, canvas, stats, control);
     });
 }
 

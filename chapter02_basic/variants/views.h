@@ -55,15 +55,14 @@ Color Faded(Color exact);
 // RenderVariant and RenderExact throw.
 // On control's threads, with its progress and cancel; the pixels are the same
 // for every thread count. The exact image, and the exact variant's views, take the
-// scene as `decimals` write it, as RenderVariant does.
-void RenderView(View view, const Variant& variant, const Scene& scene, Canvas& canvas,
-                ViewStats* stats = nullptr, const RenderControl& control = {},
-                const SceneDecimals* decimals = nullptr);
+// scene as written, as RenderVariant does.
+void RenderView(View view, const Variant& variant, const WrittenScene& scene, Canvas& canvas,
+                ViewStats* stats = nullptr, const RenderControl& control = {});
 
 // The exact variant's discriminant, depth and regions views with every decision made in GMP
 // rationals, no filter (for the cross-check): RenderView's pixels and stats.
-void RenderExactViewUnfiltered(View view, const Scene& scene, Canvas& canvas,
-                               ViewStats* stats = nullptr, const SceneDecimals* decimals = nullptr);
+void RenderExactViewUnfiltered(View view, const WrittenScene& scene, Canvas& canvas,
+                               ViewStats* stats = nullptr);
 
 // One line that says what the colors mean, for the window's strip.
 std::string Legend(View view, const ViewStats& stats);

@@ -158,18 +158,11 @@ Page ParsePage() {
     return page;
 }
 
-// A scene of the page, its doubles and (from a file) its numbers as written.
-struct PageScene {
-    Scene scene;
-    std::optional<SceneDecimals> decimals;
-    const SceneDecimals* Written() const { return decimals ? &*decimals : nullptr; }
-};
-PageScene SceneNamed(const std::string& name) {
+// A scene of the page as written (the built-in one has no text).
+WrittenScene SceneNamed(const std::string& name) {
     if (name == "figure_2_10")
-        return {Figure2_10Scene(), std::nullopt};
-    ScenePlaces places;
-    const Scene scene = LoadSceneFile(kExtremeDir + "/" + name + ".scene", &places);
-    return {scene, DecimalsOf(places)};
+        return Figure2_10Scene();
+    return LoadWrittenScene(kExtremeDir + "/" + name + ".scene");
 }
 
 // The scene with every number rounded to float, as the float variants compute with it.
@@ -235,11 +228,11 @@ TEST_SUITE("slow") {
         for (const Section& section : page.sections) {
             CAPTURE(section.scene);
             CAPTURE(section.size);
-            const PageScene s = SceneNamed(section.scene);
+            const WrittenScene s = SceneNamed(section.scene);
             const Scene& scene = s.scene;
             Canvas exact(section.size, section.size), of_doubles(section.size, section.size),
                 of_floats(section.size, section.size);
-            RenderExact(scene, exact, nullptr, {}, s.Written());
+            RenderExact(s, exact);
             RenderExact(scene, of_doubles);
             if (!CheckRange({Precision::float_, Quadratic::book}, scene))
                 RenderExact(RoundedToFloat(scene), of_floats);
@@ -251,7 +244,7 @@ TEST_SUITE("slow") {
                 std::optional<long> now, input;
                 if (!CheckRange(variant, scene)) {
                     Canvas canvas(section.size, section.size);
-                    RenderVariant(variant, scene, canvas, {}, s.Written());
+                    RenderVariant(variant, s, canvas);
                     now = DifferingPixels(canvas, exact);
                     input = InputRounding(canvas, exact,
                                           variant.precision == Precision::exact    ? exact

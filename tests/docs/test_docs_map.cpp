@@ -405,7 +405,7 @@ TEST_CASE("docs map: the probe output docs/chapter02.md quotes is what --probe p
             quoted_text += (*doc)[k] + "\n";
         std::ostringstream out, err;
         const int status = cgfs::RunCommandLine(
-            args, out, err, [](const cgfs::Scene&, const cgfs::Options&) { return 99; });
+            args, out, err, [](const cgfs::WrittenScene&, const cgfs::Options&) { return 99; });
         CHECK_MESSAGE(status == 0, command << ": " << err.str());
         const Lines printed = SplitLines(out.str());
         std::string wanted;

@@ -42,8 +42,8 @@ TEST_CASE("docs pictures: each is what its arguments render") {
         const std::string rendered = (dir / (svg ? "rendered.svg" : "rendered.png")).string();
         args.insert(args.end(), {"-o", rendered});
         std::ostringstream out, err;
-        REQUIRE(RunCommandLine(args, out, err, [](const Scene&, const Options&) { return 1; }) ==
-                0);
+        REQUIRE(RunCommandLine(args, out, err,
+                               [](const WrittenScene&, const Options&) { return 1; }) == 0);
         if (svg) { // a diagram: the same document, byte for byte
             CHECK(Slurp(rendered) == Slurp(CGFS_SOURCE_DIR "/docs/images/" + file));
             ++checked;

@@ -34,19 +34,17 @@ TEST_CASE("performance doc: every image claim still holds") {
         CAPTURE(line);
         const LadderStep& step = LadderStepNamed(m[1]);
         REQUIRE(files.count(m[2]) == 1);
-        ScenePlaces places;
-        const Scene scene = LoadSceneFile(files.at(m[2]), &places);
-        const SceneDecimals decimals = DecimalsOf(places);
+        const WrittenScene scene = LoadWrittenScene(files.at(m[2]));
         const int Cw = std::stoi(m[3]), Ch = std::stoi(m[4]);
         const std::string key = std::string(m[2]) + " " + std::string(m[3]) + " " +
                                 std::string(m[4]) + (step.exact ? " exact" : " double");
         if (references.count(key) == 0) {
             Canvas reference(Cw, Ch);
-            RenderReference(step, scene, reference, &decimals);
+            RenderReference(step, scene, reference);
             references.emplace(key, reference);
         }
         Canvas image(Cw, Ch);
-        step.render(scene, image, &decimals);
+        step.render(scene, image);
         CHECK(DifferingPixels(references.at(key), image) == std::stol(m[5]));
         ++claims;
     }

@@ -89,15 +89,13 @@ mpq_class ValueOf(const Literal& literal) {
 struct IntegerScene {
     mpz_class Vw, Vh, d;
     std::vector<std::array<mpz_class, 4>> spheres; // center x, y, z, then radius
-    Scene scene;                                   // for the colors
-    SceneDecimals decimals;                        // the parser's, for RenderExact
+    WrittenScene written;                          // the parser's, for RenderExact
 };
 
 IntegerScene ReadIntegers(const std::string& file) {
     ScenePlaces places;
     IntegerScene s;
-    s.scene = LoadSceneFile(file, &places);
-    s.decimals = DecimalsOf(places);
+    s.written = LoadWrittenScene(file, &places);
     std::ifstream in(file);
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);)
@@ -186,8 +184,9 @@ Canvas RenderIntegers(const IntegerScene& s, int Cw, int Ch) {
             }
         }
         canvas.PutPixel(x, y,
-                        closest < 0 ? s.scene.background_color
-                                    : s.scene.spheres[static_cast<std::size_t>(closest)].color);
+                        closest < 0
+                            ? s.written.scene.background_color
+                            : s.written.scene.spheres[static_cast<std::size_t>(closest)].color);
     });
     return canvas;
 }
@@ -200,7 +199,7 @@ void CheckAgainstIntegers(const std::string& file, int Cw, int Ch) {
     const IntegerScene s = ReadIntegers(file);
     Canvas exact(Cw, Ch);
     ExactStats stats;
-    RenderExact(s.scene, exact, &stats, {}, &s.decimals);
+    RenderExact(s.written, exact, &stats, {});
     CHECK(DifferingPixels(exact, RenderIntegers(s, Cw, Ch)) == 0);
     // The filter still decides almost every pixel.
     CHECK(stats.pixels_settled_exactly * 16 <= stats.pixels + 128);
@@ -266,7 +265,8 @@ TEST_CASE("decimal: every shipped scene's decimals are its numbers as written") 
         ScenePlaces places;
         const Scene scene = LoadSceneFile(file, &places);
         const SceneDecimals decimals = DecimalsOf(places);
-        const ExactNumbers numbers = NumbersOf(scene, &decimals); // each rounds to its double
+        const ExactNumbers numbers =
+            NumbersOf(WrittenScene(scene, decimals)); // each rounds to its double
         REQUIRE(numbers.spheres.size() == places.spheres.size());
         CHECK(numbers.Vw == ValueOf(ReadLiteral(places.Vw.text)));
         CHECK(numbers.Vh == ValueOf(ReadLiteral(places.Vh.text)));
@@ -284,19 +284,19 @@ TEST_CASE("decimal: decimals that are not the scene's are refused") {
     const Scene scene = LoadSceneFile(kScenes + "extreme/crossing_plane.scene", &places);
     SceneDecimals decimals = DecimalsOf(places);
     decimals.spheres[2][3] = *ParseDecimal("0.31");
-    CHECK_THROWS_WITH_AS(NumbersOf(scene, &decimals),
+    CHECK_THROWS_WITH_AS(NumbersOf(WrittenScene(scene, decimals)),
                          "the scene's decimals are not its numbers: sphere 2 radius 0.3 is not "
                          "its decimal rounded",
                          std::invalid_argument);
     decimals.spheres.pop_back();
-    CHECK_THROWS_AS(NumbersOf(scene, &decimals), std::invalid_argument);
+    CHECK_THROWS_AS(NumbersOf(WrittenScene(scene, decimals)), std::invalid_argument);
     decimals = DecimalsOf(places);
     decimals.Vw = *ParseDecimal("1e99999999"); // no double is near it
-    CHECK_THROWS_AS(NumbersOf(scene, &decimals), std::invalid_argument);
+    CHECK_THROWS_AS(NumbersOf(WrittenScene(scene, decimals)), std::invalid_argument);
     // A decimal that rounds to the scene's double is its number, though not that double.
     decimals = DecimalsOf(places);
     decimals.spheres[2][3] = *ParseDecimal("0.30000000000000000001");
-    CHECK(NumbersOf(scene, &decimals).spheres[2][3] ==
+    CHECK(NumbersOf(WrittenScene(scene, decimals)).spheres[2][3] ==
           mpq_class(mpz_class("30000000000000000001"), mpz_class("100000000000000000000")));
 }
 
@@ -313,7 +313,7 @@ TEST_CASE("decimal exact: crossing_plane's six rays that leave green at exactly 
         const auto& y = std::get<1>(item);
         CAPTURE(x);
         CAPTURE(y);
-        const ExactTrace trace = TraceRayExact(scene, 400, 400, x, y, &decimals);
+        const ExactTrace trace = TraceRayExact(WrittenScene(scene, decimals), 400, 400, x, y);
         CHECK(trace.sphere == 2);
         CHECK(trace.t == 1);
         CHECK(trace.color == green);
@@ -325,7 +325,7 @@ TEST_CASE("decimal exact: crossing_plane's six rays that leave green at exactly 
     RenderVariant({Precision::double_, Quadratic::stable}, scene, stable);
     CHECK(stable.At(ScreenX(400, 40), ScreenY(400, -200)) == green);
     Canvas exact(400, 400);
-    RenderExact(scene, exact, nullptr, {}, &decimals);
+    RenderExact(WrittenScene(scene, decimals), exact, nullptr, {});
     CHECK(exact.At(ScreenX(400, 40), ScreenY(400, -200)) == green);
 }
 
@@ -339,8 +339,8 @@ TEST_CASE("decimal exact: spheres repeat only when equal as written") {
                                                   "0.10000000000000000001 color = (0, 0, 255) }\n");
     const IntegerScene s = ReadIntegers(file);
     Canvas exact(32, 32), doubles(32, 32);
-    RenderExact(s.scene, exact, nullptr, {}, &s.decimals);
-    RenderExact(s.scene, doubles);
+    RenderExact(s.written, exact, nullptr, {});
+    RenderExact(s.written.scene, doubles);
     CHECK(DifferingPixels(exact, RenderIntegers(s, 32, 32)) == 0);
     const Color red{255, 0, 0}, blue{0, 0, 255};
     CHECK(std::count(exact.Pixels().begin(), exact.Pixels().end(), red) == 0);
@@ -353,11 +353,10 @@ TEST_CASE("decimal exact: the same image on 1, 2 and 3 threads") {
         CAPTURE(name);
         const IntegerScene s = ReadIntegers(kScenes + name + ".scene");
         Canvas one(61, 47);
-        RenderExact(s.scene, one, nullptr, {}, &s.decimals);
+        RenderExact(s.written, one, nullptr, {});
         for (const int threads : {2, 3}) {
             Canvas many(61, 47);
-            RenderExact(s.scene, many, nullptr, RenderControl{threads, nullptr, nullptr},
-                        &s.decimals);
+            RenderExact(s.written, many, nullptr, RenderControl{threads, nullptr, nullptr});
             CHECK(DifferingPixels(one, many) == 0);
         }
     }
@@ -367,13 +366,13 @@ TEST_CASE("decimal exact: the command line renders and probes the scene as writt
     const std::filesystem::path dir = FreshFolder("decimal_exact_command_line");
     const std::string scene = kScenes + "extreme/crossing_plane.scene";
     const std::string image = (dir / "exact.png").string();
-    const auto no_window = [](const Scene&, const Options&) { return 1; };
+    const auto no_window = [](const WrittenScene&, const Options&) { return 1; };
     std::ostringstream out, err;
     REQUIRE(RunCommandLine({scene, "--size", "400x400", "--precision", "exact", "-o", image}, out,
                            err, no_window) == 0);
     const IntegerScene s = ReadIntegers(scene);
     Canvas expected(400, 400);
-    RenderExact(s.scene, expected, nullptr, {}, &s.decimals);
+    RenderExact(s.written, expected, nullptr, {});
     CHECK(DifferingPixels(ReadPNG(image), expected) == 0);
     std::ostringstream probe;
     REQUIRE(

@@ -95,7 +95,7 @@ ExactNumbers WrittenNumbers(const std::string& file) {
     ScenePlaces places;
     const Scene scene = LoadSceneFile(file, &places);
     const SceneDecimals decimals = DecimalsOf(places);
-    return NumbersOf(scene, &decimals);
+    return NumbersOf(WrittenScene(scene, decimals));
 }
 
 // Whether t is the smaller (s = -1) or larger (s = +1) root of q, of two distinct roots,
@@ -384,9 +384,9 @@ TEST_CASE("exact cost: the exact probe of a 10000-sphere scene is linear in the 
     const SceneDecimals decimals = DecimalsOf(places);
     REQUIRE(scene.spheres.size() == 10000);
     std::ostringstream text;
-    PrintProbe(text, scene, 9, 9, 0, 0, Variant{Precision::exact}, &decimals);
+    PrintProbe(text, WrittenScene(scene, decimals), 9, 9, 0, 0, Variant{Precision::exact});
     Canvas image(9, 9);
-    RenderExact(scene, image, nullptr, {}, &decimals);
+    RenderExact(WrittenScene(scene, decimals), image, nullptr, {});
     const Color chosen = image.At(ScreenX(9, 0), ScreenY(9, 0));
     // Appended, not "(" + string: GCC 12 warns falsely (-Wrestrict) on the latter.
     std::string want = "(";

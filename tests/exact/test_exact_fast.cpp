@@ -23,10 +23,10 @@ using namespace cgfs;
 namespace {
 
 // How many pixels of the fast image differ from the reference's, on Cw x Ch.
-long FastAgainstReference(const Written& s, int Cw, int Ch, int threads = 1) {
+long FastAgainstReference(const WrittenScene& s, int Cw, int Ch, int threads = 1) {
     Canvas reference(Cw, Ch), fast(Cw, Ch);
-    RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
-    RenderExactFast(s.scene, fast, nullptr, RenderControl{threads, nullptr, nullptr}, &s.decimals);
+    RenderExact(s, reference, nullptr, {});
+    RenderExactFast(s, fast, nullptr, RenderControl{threads, nullptr, nullptr});
     return DifferingPixels(reference, fast);
 }
 
@@ -56,7 +56,7 @@ TEST_CASE("exact fast: the reference image on every shipped and extreme scene") 
     const std::vector<std::filesystem::path> files = ShippedScenes();
     REQUIRE(files.size() == 17);
     for (const auto& file : files) {
-        const Written s = Loaded(file);
+        const WrittenScene s = Loaded(file);
         for (auto item : {std::pair{1, 1}, {2, 1}, {1, 3}, {9, 7}, {64, 48}, {101, 75}}) {
             const auto& Cw = std::get<0>(item);
             const auto& Ch = std::get<1>(item);
@@ -78,29 +78,30 @@ TEST_CASE("exact fast: the reference image on the adversarial scenes, 3 threads"
 TEST_CASE("exact fast: scenes made to defeat the footprints") {
     const std::string view = "viewport_size = 2 x 2\nprojection_plane_d = 1\n";
     SUBCASE("the camera inside a sphere, and a sphere inside that one") {
-        const Written s =
+        const WrittenScene s =
             Parsed(view + SphereText(0.3, -0.2, 0.5, 4, 1) + SphereText(0.5, 0.5, 2, 0.5, 2));
         CHECK(FastAgainstReference(s, 40, 30) == 0);
     }
     SUBCASE("a sphere behind the camera, one reaching behind it, one touching z = d") {
-        const Written s = Parsed(view + SphereText(0, 0, -5, 1, 1) +
-                                 SphereText(1, 0.5, 0.5, 1.5, 2) + SphereText(-1, -1, 0.5, 0.5, 3));
+        const WrittenScene s =
+            Parsed(view + SphereText(0, 0, -5, 1, 1) + SphereText(1, 0.5, 0.5, 1.5, 2) +
+                   SphereText(-1, -1, 0.5, 0.5, 3));
         CHECK(FastAgainstReference(s, 41, 31) == 0);
     }
     SUBCASE("a sphere crossing the projection plane") {
-        const Written s = Parsed(view + SphereText(0.2, 0.1, 1, 0.75, 1));
+        const WrittenScene s = Parsed(view + SphereText(0.2, 0.1, 1, 0.75, 1));
         CHECK(FastAgainstReference(s, 40, 40) == 0);
     }
     SUBCASE("rays tangent at the footprint's edges") {
         // x = 3/4 z and y = -3/4 z touch the sphere of center (0, 0, 4), radius 2.4: the
         // pixels x = 3 and y = -3 of an 8 x 8 canvas (D = (x / 4, y / 4, 1)).
-        const Written s =
+        const WrittenScene s =
             Parsed(view + "sphere { center = (0, 0, 4) radius = 2.4 color = (255, 0, 0) }\n");
         Canvas reference(8, 8);
-        RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
+        RenderExact(s, reference, nullptr, {});
         CHECK(reference.At(ScreenX(8, 3), ScreenY(8, 0)) == Color{255, 0, 0});
         CHECK(reference.At(ScreenX(8, 0), ScreenY(8, -3)) == Color{255, 0, 0});
-        const ExactNumbers n = NumbersOf(s.scene, &s.decimals);
+        const ExactNumbers n = NumbersOf(s);
         const Footprint f = FootprintOf(n.spheres[0], n.Vw, n.Vh, n.d, 8, 8);
         CHECK(f.x0 == -3);
         CHECK(f.x1 == 3);
@@ -111,28 +112,28 @@ TEST_CASE("exact fast: scenes made to defeat the footprints") {
     SUBCASE("the camera on a sphere: a root at exactly t = 1 left of the center") {
         // c = 0, and pixel (-1, 0) meets the sphere at t = 1 exactly: a bound built from
         // signed values instead of magnitudes took f(1) > 0 as certain there.
-        const Written s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"
-                                 "sphere { center = (-1.08, 0, -0.45) radius = 1.17 "
-                                 "color = (255, 0, 0) }\n");
+        const WrittenScene s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"
+                                      "sphere { center = (-1.08, 0, -0.45) radius = 1.17 "
+                                      "color = (255, 0, 0) }\n");
         Canvas fast(2, 2);
-        RenderExactFast(s.scene, fast, nullptr, {}, &s.decimals);
+        RenderExactFast(s, fast, nullptr, {});
         CHECK(fast.At(ScreenX(2, -1), ScreenY(2, 0)) == Color{255, 0, 0});
         CHECK(FastAgainstReference(s, 2, 2) == 0);
         CHECK(FastAgainstReference(s, 31, 17) == 0);
     }
     SUBCASE("negative radii, which the listings square") {
-        Written s = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
+        WrittenScene s = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
         for (std::size_t i = 0; i < s.scene.spheres.size(); ++i) {
             s.scene.spheres[i].radius = -s.scene.spheres[i].radius;
-            s.decimals.spheres[i][3].negative = true;
+            s.decimals->spheres[i][3].negative = true;
         }
         s.scene.spheres.push_back({{0, 0, 1}, -0.5, {9, 9, 9}});
-        s.decimals.spheres.push_back(
+        s.decimals->spheres.push_back(
             {*ParseDecimal("0"), *ParseDecimal("0"), *ParseDecimal("1"), *ParseDecimal("-0.5")});
         CHECK(FastAgainstReference(s, 64, 48) == 0);
         Canvas reference(33, 25), fast(33, 25);
-        RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
-        RenderExactFast(s.scene, fast, nullptr, {}, &s.decimals, FastExactSteps{false, false, 0});
+        RenderExact(s, reference, nullptr, {});
+        RenderExactFast(s, fast, nullptr, {}, FastExactSteps{false, false, 0});
         CHECK(DifferingPixels(reference, fast) == 0);
     }
     SUBCASE("1000 random spheres") {
@@ -143,32 +144,31 @@ TEST_CASE("exact fast: scenes made to defeat the footprints") {
 TEST_CASE("exact fast: a footprint holds every pixel its sphere covers, and inside the canvas "
           "its box is no more than one pixel wider") {
     const std::string root = CGFS_SOURCE_DIR "/chapter02_basic/scenes";
-    std::vector<std::pair<std::string, Written>> scenes;
+    std::vector<std::pair<std::string, WrittenScene>> scenes;
     for (const std::string name : {"figure_2_10", "telephoto", "wide", "crossing", "behind"})
         scenes.emplace_back(name, Loaded(root + "/" + name + ".scene"));
     // Figure 2-10 seen whole through a 4 x 3 viewport, square pixels on 120 x 90: every
     // footprint inside the canvas, with its corners cut.
-    Written whole = scenes.front().second;
+    WrittenScene whole = scenes.front().second;
     whole.scene.Vw = 4, whole.scene.Vh = 3;
-    whole.decimals.Vw = *ParseDecimal("4"), whole.decimals.Vh = *ParseDecimal("3");
+    whole.decimals->Vw = *ParseDecimal("4"), whole.decimals->Vh = *ParseDecimal("3");
     scenes.emplace_back("figure_2_10 through 4 x 3", whole);
     int inside = 0, cut = 0;
     for (const auto& item : scenes) {
         const auto& name = std::get<0>(item);
         const auto& s = std::get<1>(item);
-        const ExactNumbers n = NumbersOf(s.scene, &s.decimals);
+        const ExactNumbers n = NumbersOf(s);
         const int Cw = 120, Ch = 90;
         for (std::size_t i = 0; i < s.scene.spheres.size(); ++i) {
             CAPTURE(name);
             CAPTURE(i);
             // The sphere alone, so that every pixel it offers a root t >= 1 shows it.
-            Scene alone = s.scene;
-            alone.spheres = {s.scene.spheres[i]};
-            alone.spheres[0].color = {1, 2, 3};
-            SceneDecimals alone_decimals = s.decimals;
-            alone_decimals.spheres = {s.decimals.spheres[i]};
+            WrittenScene alone = s;
+            alone.scene.spheres = {s.scene.spheres[i]};
+            alone.scene.spheres[0].color = {1, 2, 3};
+            alone.decimals->spheres = {s.decimals->spheres[i]};
             Canvas image(Cw, Ch);
-            RenderExact(alone, image, nullptr, {}, &alone_decimals);
+            RenderExact(alone, image);
             const Footprint f = FootprintOf(n.spheres[i], n.Vw, n.Vh, n.d, Cw, Ch);
             struct {
                 int x0, x1, y0, y1;
@@ -213,10 +213,10 @@ TEST_CASE("exact fast: a footprint holds every pixel its sphere covers, and insi
 }
 
 TEST_CASE("exact fast: tiles no footprint touches are background without a ray") {
-    const Written s = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
+    const WrittenScene s = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
     Canvas canvas(600, 600);
     ExactStats stats;
-    RenderExactFast(s.scene, canvas, &stats, {}, &s.decimals);
+    RenderExactFast(s, canvas, &stats, {});
     CHECK(stats.pixels == 600u * 600u);
     CHECK(stats.by_footprint + stats.by_filter + stats.by_sifting + stats.by_double_double +
               stats.pixels_settled_exactly ==
@@ -225,19 +225,19 @@ TEST_CASE("exact fast: tiles no footprint touches are background without a ray")
     CHECK(stats.by_footprint > 600u * 600u * 2 / 5);
     // Fewer spheres per pixel leave the later stages no more pixels than the reference's.
     ExactStats reference;
-    RenderExact(s.scene, canvas, &reference, {}, &s.decimals);
+    RenderExact(s, canvas, &reference, {});
     CHECK(stats.pixels_settled_exactly <= reference.pixels_settled_exactly);
     CHECK(stats.by_filter + stats.by_footprint >= reference.by_filter);
 }
 
 TEST_CASE("exact fast: every step left out, and every lane width, renders the same image") {
     const std::string root = CGFS_SOURCE_DIR "/chapter02_basic/scenes";
-    const std::vector<Written> scenes = {
+    const std::vector<WrittenScene> scenes = {
         Loaded(root + "/figure_2_10.scene"), Loaded(root + "/extreme/tangent_rays.scene"),
         Loaded(root + "/extreme/inside_sphere.scene"), Parsed(RandomSpheres(200, 11))};
-    for (const Written& s : scenes) {
+    for (const WrittenScene& s : scenes) {
         Canvas reference(57, 43);
-        RenderExact(s.scene, reference, nullptr, {}, &s.decimals);
+        RenderExact(s, reference, nullptr, {});
         for (bool footprints : {false, true})
             for (bool convex_tiles : {false, true})
                 for (int lanes : {2, 4, 8}) {
@@ -245,7 +245,7 @@ TEST_CASE("exact fast: every step left out, and every lane width, renders the sa
                     CAPTURE(convex_tiles);
                     CAPTURE(lanes);
                     Canvas fast(57, 43);
-                    RenderExactFast(s.scene, fast, nullptr, {}, &s.decimals,
+                    RenderExactFast(s, fast, nullptr, {},
                                     FastExactSteps{footprints, convex_tiles, lanes});
                     CHECK(DifferingPixels(reference, fast) == 0);
                 }

@@ -26,15 +26,14 @@ const Variant kExact{Precision::exact, Quadratic::book};
 const View kViews[] = {View::discriminant, View::regions, View::depth};
 
 // The view as RenderView paints it on `threads`, checked against the rationals' view.
-Canvas Checked(View view, const Written& s, int Cw, int Ch, int threads = 1) {
+Canvas Checked(View view, const WrittenScene& s, int Cw, int Ch, int threads = 1) {
     CAPTURE(Name(view));
     CAPTURE(Cw);
     CAPTURE(Ch);
     Canvas fast(Cw, Ch), reference(Cw, Ch);
     ViewStats fast_stats, reference_stats;
-    RenderView(view, kExact, s.scene, fast, &fast_stats, RenderControl{threads, nullptr, nullptr},
-               &s.decimals);
-    RenderExactViewUnfiltered(view, s.scene, reference, &reference_stats, &s.decimals);
+    RenderView(view, kExact, s, fast, &fast_stats, RenderControl{threads, nullptr, nullptr});
+    RenderExactViewUnfiltered(view, s, reference, &reference_stats);
     CHECK(DifferingPixels(fast, reference) == 0);
     CHECK(fast_stats.t_near == reference_stats.t_near);
     CHECK(fast_stats.t_far == reference_stats.t_far);
@@ -49,8 +48,8 @@ mpq_class Exactly(long double v) {
 
 // How many of the pixels a sphere covers have a depth enclosure that misses the exact root,
 // or doubles that miss the view's t; every such pixel also checks the filter's sphere and side.
-long EnclosuresMissed(const Written& s, int Cw, int Ch, long* enclosed) {
-    const ExactNumbers numbers = NumbersOf(s.scene, &s.decimals);
+long EnclosuresMissed(const WrittenScene& s, int Cw, int Ch, long* enclosed) {
+    const ExactNumbers numbers = NumbersOf(s);
     const ExactFilter filter(s.scene, numbers, Cw, Ch);
     const ExactDepth depth(numbers, Cw, Ch);
     const ExactScene exact(numbers, Cw, Ch);
@@ -115,7 +114,7 @@ TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene
     REQUIRE(files.size() == 17);
     for (const auto& file : files) {
         CAPTURE(file.filename().string());
-        const Written s = Loaded(file);
+        const WrittenScene s = Loaded(file);
         for (View view : kViews)
             for (auto [Cw, Ch] : {std::pair{1, 1}, {9, 7}, {48, 36}})
                 Checked(view, s, Cw, Ch);
@@ -125,7 +124,7 @@ TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene
 TEST_CASE("exact views: the unfiltered views' pixels on the adversarial scenes") {
     for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/data/scenes")) {
         CAPTURE(file.filename().string());
-        const Written s = Loaded(file);
+        const WrittenScene s = Loaded(file);
         for (View view : kViews)
             Checked(view, s, 2, 2); // up to 10,000 spheres, each in rationals for the check
     }
@@ -134,7 +133,7 @@ TEST_CASE("exact views: the unfiltered views' pixels on the adversarial scenes")
 TEST_CASE("exact views: the signs the filter cannot call, settled in rationals") {
     SUBCASE("tangent rays: disc = 0 exactly") {
         // x = 3/4 z touches the sphere of center (0, 0, 4), radius 2.4: pixel (3, 0) of 8 x 8.
-        const Written s =
+        const WrittenScene s =
             Parsed("viewport_size = 2 x 2\nprojection_plane_d = 1\n"
                    "sphere { center = (0, 0, 4) radius = 2.4 color = (255, 0, 0) }\n");
         const Canvas c = Checked(View::discriminant, s, 8, 8);
@@ -145,8 +144,9 @@ TEST_CASE("exact views: the signs the filter cannot call, settled in rationals")
     }
     SUBCASE("the camera on a sphere, beta = 0: a double root at t = 0") {
         // Center (1, 0, 0), radius 1: c = 0, and the rays of column x = 0 have beta = 0.
-        const Written s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
-                                 "sphere { center = (1, 0, 0) radius = 1 color = (255, 0, 0) }\n");
+        const WrittenScene s =
+            Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                   "sphere { center = (1, 0, 0) radius = 1 color = (255, 0, 0) }\n");
         const Canvas c = Checked(View::regions, s, 9, 9);
         // Roots 0 and 2 beta / a: the smaller is 2 beta / a < 0 left of x = 0, 0 from there on.
         CHECK(c.At(ScreenX(9, -2), ScreenY(9, 0)) == view_colors::kBehind);
@@ -157,37 +157,38 @@ TEST_CASE("exact views: the signs the filter cannot call, settled in rationals")
     }
     SUBCASE("the smaller root at exactly t = 1: f(1) = 0") {
         // Center (0, 0, 3), radius 2: the middle ray (0, 0, 1) enters at t = 1, leaves at 5.
-        const Written s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
-                                 "sphere { center = (0, 0, 3) radius = 2 color = (255, 0, 0) }\n");
+        const WrittenScene s =
+            Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                   "sphere { center = (0, 0, 3) radius = 2 color = (255, 0, 0) }\n");
         const Canvas c = Checked(View::regions, s, 9, 9);
         CHECK(c.At(ScreenX(9, 0), ScreenY(9, 0)) == view_colors::kInScene);
         ViewStats stats;
         Canvas depth(9, 9);
-        RenderView(View::depth, kExact, s.scene, depth, &stats, {}, &s.decimals);
+        RenderView(View::depth, kExact, s, depth, &stats, {});
         CHECK(stats.t_near == 1.0);
         Checked(View::depth, s, 9, 9);
     }
     SUBCASE("the smaller root a hair below t = 1: f(1) < 0, too close for double") {
         // The radius as written is 2 + 10^-19 (its double is 2): f(1) = 4 - r^2 < 0, so the
         // middle ray enters just before the plane.
-        const Written s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
-                                 "sphere { center = (0, 0, 3) radius = 2.0000000000000000001 "
-                                 "color = (255, 0, 0) }\n");
+        const WrittenScene s = Parsed("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                                      "sphere { center = (0, 0, 3) radius = 2.0000000000000000001 "
+                                      "color = (255, 0, 0) }\n");
         const Canvas c = Checked(View::regions, s, 9, 9);
         CHECK(c.At(ScreenX(9, 0), ScreenY(9, 0)) == view_colors::kBeforePlane);
         CHECK(c.At(ScreenX(9, 1), ScreenY(9, 0)) == view_colors::kInScene);
     }
     SUBCASE("the camera on a sphere, a root at t = 1 beyond the one at t = 0") {
-        const Written s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"
-                                 "sphere { center = (-1.08, 0, -0.45) radius = 1.17 "
-                                 "color = (255, 0, 0) }\n");
+        const WrittenScene s = Parsed("viewport_size = 1.26 x 1.26\nprojection_plane_d = 0.63\n"
+                                      "sphere { center = (-1.08, 0, -0.45) radius = 1.17 "
+                                      "color = (255, 0, 0) }\n");
         const Canvas c = Checked(View::regions, s, 2, 2);
         CHECK(c.At(ScreenX(2, -1), ScreenY(2, 0)) == view_colors::kBeforePlane);
         Checked(View::regions, s, 31, 17);
         Checked(View::depth, s, 31, 17);
     }
     SUBCASE("the camera inside spheres, and spheres behind it") {
-        const Written s =
+        const WrittenScene s =
             Parsed("viewport_size = 2 x 2\nprojection_plane_d = 1\n"
                    "sphere { center = (0.3, -0.2, 0.5) radius = 4 color = (1, 1, 1) }\n"
                    "sphere { center = (0.5, 0.5, 2) radius = 0.5 color = (2, 2, 2) }\n"

@@ -33,35 +33,30 @@ Scene Extreme(const std::string& name) {
     return LoadSceneFile(kExtremeDir + "/" + name + ".scene");
 }
 
-// The file's numbers as written, which the exact image takes.
-SceneDecimals Written(const std::string& name) {
-    ScenePlaces places;
-    LoadSceneFile(kExtremeDir + "/" + name + ".scene", &places);
-    return DecimalsOf(places);
+// The file as written, which the exact image takes.
+WrittenScene Written(const std::string& name) {
+    return LoadWrittenScene(kExtremeDir + "/" + name + ".scene");
 }
 
 // The exact image of the scene as written.
 Canvas ExactImage(const std::string& name, int Cw, int Ch) {
-    const SceneDecimals decimals = Written(name);
     Canvas exact(Cw, Ch);
-    RenderExact(Extreme(name), exact, nullptr, {}, &decimals);
+    RenderExact(Written(name), exact);
     return exact;
 }
 
 // TraceRayExact of the scene as written.
 ExactTrace Trace(const std::string& name, int x, int y) {
-    const SceneDecimals decimals = Written(name);
-    return TraceRayExact(Extreme(name), kSize, kSize, x, y, &decimals);
+    return TraceRayExact(Written(name), kSize, kSize, x, y);
 }
 
 // Pixels of the variant's image that differ from the exact one, or kRefused
 // when the variant's range does not hold the scene. exact itself renders the decimals.
-long WrongPixels(const Variant& variant, const Scene& scene, const SceneDecimals& decimals,
-                 const Canvas& exact) {
-    if (CheckRange(variant, scene))
+long WrongPixels(const Variant& variant, const WrittenScene& scene, const Canvas& exact) {
+    if (CheckRange(variant, scene.scene))
         return kRefused;
     Canvas canvas(exact.Cw(), exact.Ch());
-    RenderVariant(variant, scene, canvas, {}, &decimals);
+    RenderVariant(variant, scene, canvas);
     return DifferingPixels(canvas, exact);
 }
 
@@ -104,8 +99,7 @@ bool LongDoubleIsX87() {
 }
 
 void CheckWrongPixels(const std::string& name) {
-    const Scene scene = Extreme(name);
-    const SceneDecimals decimals = Written(name);
+    const WrittenScene scene = Written(name);
     const Canvas exact = ExactImage(name, kSize, kSize);
     const Expectation& expected = Expected(name);
     REQUIRE(AllVariants().size() == kColumns.size());
@@ -114,10 +108,10 @@ void CheckWrongPixels(const std::string& name) {
         if (variant.precision == Precision::long_double && !LongDoubleIsX87())
             continue;
         CAPTURE(Name(variant));
-        CHECK(WrongPixels(variant, scene, decimals, exact) == expected.wrong.at(i));
+        CHECK(WrongPixels(variant, scene, exact) == expected.wrong.at(i));
     }
     // The stable quadratic in double is (nearly) right on every extreme scene.
-    CHECK(WrongPixels({Precision::double_, Quadratic::stable}, scene, decimals, exact) <= 3);
+    CHECK(WrongPixels({Precision::double_, Quadratic::stable}, scene, exact) <= 3);
 }
 
 } // namespace
@@ -367,11 +361,10 @@ TEST_SUITE("slow") {
     TEST_CASE("extreme scenes: the filtered exact image equals the unfiltered one") {
         for (const Expectation& e : kExpected) {
             CAPTURE(e.scene);
-            const Scene scene = Extreme(e.scene);
-            const SceneDecimals decimals = Written(e.scene);
+            const WrittenScene scene = Written(e.scene);
             Canvas filtered(64, 64), unfiltered(64, 64);
-            RenderExact(scene, filtered, nullptr, {}, &decimals);
-            RenderExactUnfiltered(scene, unfiltered, &decimals);
+            RenderExact(scene, filtered);
+            RenderExactUnfiltered(scene, unfiltered);
             CHECK(DifferingPixels(filtered, unfiltered) == 0);
         }
     }

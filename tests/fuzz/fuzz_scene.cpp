@@ -18,25 +18,23 @@
 #include <string_view>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    cgfs::Scene scene;
-    cgfs::ScenePlaces places;
+    cgfs::WrittenScene scene; // exact takes the file as written
     try {
-        scene = cgfs::ParseScene(std::string_view(reinterpret_cast<const char*>(data), size),
-                                 "fuzz.scene", &places);
+        scene = cgfs::ParseWrittenScene(std::string_view(reinterpret_cast<const char*>(data), size),
+                                        "fuzz.scene");
     } catch (const cgfs::SceneError&) {
         return 0;
     }
-    const cgfs::SceneDecimals decimals = cgfs::DecimalsOf(places); // exact: the file as written
     bool exact = true;
     for (auto [Cw, Ch] : {std::pair{8, 8}, std::pair{13, 9}}) {
         cgfs::Canvas reference(Cw, Ch), fast(Cw, Ch);
         try {
-            cgfs::RenderExact(scene, reference, nullptr, {}, &decimals);
+            cgfs::RenderExact(scene, reference);
         } catch (const std::invalid_argument&) {
             exact = false; // a scene the exact image refuses (NaN, d <= 0): RenderView covers it
             break;
         }
-        cgfs::RenderExactFast(scene, fast, nullptr, {}, &decimals);
+        cgfs::RenderExactFast(scene, fast);
         if (cgfs::DifferingPixels(reference, fast) != 0)
             __builtin_trap();
     }
@@ -47,8 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         cgfs::Canvas filtered(7, 5), rational(7, 5);
         cgfs::ViewStats f, r;
         cgfs::RenderView(view, {cgfs::Precision::exact, cgfs::Quadratic::book}, scene, filtered, &f,
-                         {}, &decimals);
-        cgfs::RenderExactViewUnfiltered(view, scene, rational, &r, &decimals);
+                         {});
+        cgfs::RenderExactViewUnfiltered(view, scene, rational, &r);
         if (cgfs::DifferingPixels(filtered, rational) != 0 || f.t_near != r.t_near ||
             f.t_far != r.t_far)
             __builtin_trap();
@@ -56,10 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     cgfs::Canvas canvas(8, 8);
     for (const cgfs::Variant& variant : cgfs::AllVariants()) {
         for (cgfs::View view : cgfs::AllViews())
-            cgfs::RenderView(view, variant, scene, canvas, nullptr, {}, &decimals);
+            cgfs::RenderView(view, variant, scene, canvas, nullptr, {});
         for (auto [x, y] : {std::pair{0, 0}, std::pair{-4, 3}}) {
             std::ostringstream out;
-            cgfs::PrintProbe(out, scene, 8, 8, x, y, variant, &decimals);
+            cgfs::PrintProbe(out, scene, 8, 8, x, y, variant);
         }
     }
     return 0;

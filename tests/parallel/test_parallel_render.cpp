@@ -268,7 +268,7 @@ TEST_CASE("command line: --threads N writes the same file for every N") {
         const std::string out = (dir / (std::string(n) + ".ppm")).string();
         std::ostringstream o, e;
         REQUIRE(RunCommandLine({"--size", "33x21", "--threads", n, "-o", out}, o, e,
-                               [](const Scene&, const Options&) { return 1; }) == 0);
+                               [](const WrittenScene&, const Options&) { return 1; }) == 0);
         if (first.empty())
             first = Slurp(out);
         CHECK(Slurp(out) == first);

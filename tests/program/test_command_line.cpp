@@ -35,13 +35,14 @@ struct Run {
 Run RunWith(const std::vector<std::string>& args) {
     std::ostringstream out, err;
     Run run{0, "", "", false, std::nullopt};
-    run.status = RunCommandLine(args, out, err, [&](const Scene& scene, const Options& options) {
-        run.window_shown = true;
-        Canvas canvas(options.Cw, options.Ch);
-        RenderVariant(options.variant, scene, canvas);
-        run.window_canvas = canvas;
-        return 0;
-    });
+    run.status =
+        RunCommandLine(args, out, err, [&](const WrittenScene& scene, const Options& options) {
+            run.window_shown = true;
+            Canvas canvas(options.Cw, options.Ch);
+            RenderVariant(options.variant, scene, canvas);
+            run.window_canvas = canvas;
+            return 0;
+        });
     run.out = out.str();
     run.err = err.str();
     return run;

@@ -61,7 +61,7 @@ std::string ProbeText(const Scene& scene, int Cw, int Ch, int x, int y, const Va
 }
 
 // A window that must not open: --probe prints and exits.
-int NoWindow(const Scene&, const Options&) {
+int NoWindow(const WrittenScene&, const Options&) {
     FAIL("--probe opened the window");
     return 99;
 }

@@ -24,11 +24,10 @@ struct alignas(64) Worker {
 
 } // namespace
 
-void RenderExactFast(const Scene& all_spheres, Canvas& canvas, ExactStats* stats,
-                     const RenderControl& control, const SceneDecimals* decimals,
-                     const FastExactSteps& steps) {
-    Scene scene = all_spheres;
-    const ExactNumbers numbers = NumbersWithoutRepeats(scene, decimals);
+void RenderExactFast(const WrittenScene& written, Canvas& canvas, ExactStats* stats,
+                     const RenderControl& control, const FastExactSteps& steps) {
+    Scene scene;
+    const ExactNumbers numbers = NumbersWithoutRepeats(written, scene);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
     const ExactFilter filter(scene, numbers, Cw, Ch);
     const FilterArrays arrays(filter.Spheres(), numbers);
