@@ -49,7 +49,7 @@ using StudyError = BenchOptionError; // bad input: exit 2
 
 const char* kUsage =
     R"(Usage: accuracy_study [--write-docs DIR] [--reps N] [--size N] [--scenes DIR]
-                      [--scene NAME]...
+                      [--scene NAME]... [--threads N]
 
 Renders the Figure 2-10 scene at 600 x 600 and every extreme scene at N x N
 (default 400) with every variant, and prints per variant and scene the median

@@ -123,6 +123,17 @@ std::string DiagramLegend(const Diagram& g) {
     legend.append("O the black dot, the viewport the thick line at d, the FOV (")
         .append(fov)
         .append(" degrees) dashed, each sphere a tinted circle (dashed: off the plane)");
+    // Spheres the plane shows as one circle, as the SVG's legend names them.
+    for (std::size_t i = 0; i < g.circles.size(); ++i)
+        for (std::size_t j = i + 1; j < g.circles.size(); ++j) {
+            const DiagramCircle &a = g.circles[i], &b = g.circles[j];
+            if (a.center.h == b.center.h && a.center.v == b.center.v && a.radius == b.radius)
+                legend.append("; spheres ")
+                    .append(std::to_string(a.sphere))
+                    .append(" and ")
+                    .append(std::to_string(b.sphere))
+                    .append(" share one circle");
+        }
     if (!g.pixel)
         return legend.append("; click a pixel of the image to draw its ray");
     legend.append("; pixel (")

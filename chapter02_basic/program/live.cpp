@@ -47,8 +47,10 @@ std::vector<std::string> StripLines(const StripState& s) {
     // The first line and the legend describe the picture shown, not the render in flight.
     std::vector<std::string> lines =
         s.shown ? std::vector<std::string>{s.scene_name + " | " + Name(s.variant) + " | view " +
-                                               Name(s.view) + " | " + Fixed(s.render_ms, 1) +
-                                               " ms, " + Fixed(mrays, 1) + " Mrays/s",
+                                               Name(s.view) +
+                                               (s.diagram.empty() ? "" : ", under the diagram") +
+                                               " | " + Fixed(s.render_ms, 1) + " ms, " +
+                                               Fixed(mrays, 1) + " Mrays/s",
                                            s.diagram.empty() ? Legend(s.view, s.stats) : s.diagram}
                 : std::vector<std::string>{s.scene_name + " | nothing shown yet"};
     if (!s.notice.empty())

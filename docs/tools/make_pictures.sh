@@ -19,7 +19,7 @@ while read -r file args; do
         size=$(identify -format %wx%h "docs/images/$file")
         w=${size%x*} h=${size#*x} x=${mark%,*} y=${mark#*,}
         sx=$((w / 2 + x)) sy=$(((h + 1) / 2 - 1 - y))
-        convert "docs/images/$file" -fill none -stroke '#ff00ff' -strokewidth 3 \
+        convert "docs/images/$file" -define png:exclude-chunks=date,time -fill none -stroke '#ff00ff' -strokewidth 3 \
             -draw "circle $sx,$sy $((sx + 10)),$sy" "docs/images/$file"
     fi
     echo "docs/images/$file"

@@ -55,6 +55,8 @@ TEST_CASE("diagram picture: Figure 2-9's ray, each shape where the diagram's num
     CHECK(At(c, g, fit, {0.6, -0.15}) == kBlack);
     CHECK(DiagramLegend(g).find("pixel (0, -150)'s ray") != std::string::npos);
     CHECK(DiagramLegend(g).find("FOV (53.13 degrees)") != std::string::npos);
+    // The blue and green spheres, at x = 2 and x = -2, are one circle from the side.
+    CHECK(DiagramLegend(g).find("spheres 1 and 2 share one circle") != std::string::npos);
 }
 
 TEST_CASE("diagram picture: -o FILE.png writes it at --size; PPM the same pixels") {

@@ -134,7 +134,7 @@ TEST_CASE("docs text: every ratio quoted outside the generated pages is one of t
     // The README's wrong-pixel counts are the accuracy page's.
     const std::string readme = Slurp(kRoot / "README.md");
     std::smatch m;
-    REQUIRE(std::regex_search(readme, m, std::regex(R"(gets up to (\d+) of (\d+)\s+pixels)")));
+    REQUIRE(std::regex_search(readme, m, std::regex(R"(gets up to (\d+) of\s+(\d+)\s+pixels)")));
     CHECK(generated.find("double/book's " + m[1].str()) != std::string::npos);
     CHECK(generated.find(m[2].str()) != std::string::npos);
     REQUIRE(std::regex_search(readme, m, std::regex(R"(the stable one at most (\d+))")));

@@ -100,6 +100,9 @@ TEST_CASE("window strip") {
         CHECK(StripLines(s)[3] == s.error);
         // G: the diagram's legend in place of the view's.
         s.diagram = "diagram, side";
+        CHECK(StripLines(s)[0] ==
+              "Figure 2-10 | long-double/stable | view error, under the diagram | 12.5 ms, 28.8 "
+              "Mrays/s");
         CHECK(StripLines(s)[1] == "diagram, side");
         s.shown = false;
         CHECK(StripLines(s)[0] == "Figure 2-10 | nothing shown yet");
