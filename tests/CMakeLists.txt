@@ -25,10 +25,19 @@ if(CGFS_TSAN)
   doctest_discover_tests(chapter02_thread_tests)
   return()
 endif()
+# The exact-cost scenes, thousands of spheres each, written at build time.
+set(test_scenes_dir ${CMAKE_CURRENT_BINARY_DIR}/data/scenes)
+add_executable(make_scenes data/make_scenes.cpp)
+add_custom_command(OUTPUT ${test_scenes_dir}/concentric_ulp_10000.scene
+  COMMAND make_scenes ${test_scenes_dir} DEPENDS make_scenes
+  COMMENT "Writing the exact-cost scenes")
+add_custom_target(test_scenes DEPENDS ${test_scenes_dir}/concentric_ulp_10000.scene)
 add_executable(chapter02_tests main.cpp ${test_sources})
-target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_bench doctest::doctest PkgConfig::stb)
+add_dependencies(chapter02_tests test_scenes)
+target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_ladder doctest::doctest PkgConfig::stb)
 target_compile_definitions(chapter02_tests PRIVATE
-  CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGFS_VERSION="${PROJECT_VERSION}")
+  CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGFS_VERSION="${PROJECT_VERSION}"
+  CGFS_TEST_SCENES_DIR="${test_scenes_dir}")
 doctest_discover_tests(chapter02_tests ADD_LABELS 1)
 
 # The real binary (with --no-memory under the sanitizers, whose shadow memory
@@ -66,5 +75,6 @@ file(GLOB_RECURSE formatted_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/common/*.h ${PROJECT_SOURCE_DIR}/common/*.cpp
   ${PROJECT_SOURCE_DIR}/chapter02_basic/*.h ${PROJECT_SOURCE_DIR}/chapter02_basic/*.cpp
   ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/*.cpp
-  ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  ${PROJECT_SOURCE_DIR}/bench/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*/*.h
+  ${PROJECT_SOURCE_DIR}/bench/*/*.cpp)
 add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${formatted_sources})

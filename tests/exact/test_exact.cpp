@@ -93,8 +93,8 @@ Scene Ground() { // a giant sphere as ground just under the camera, small sphere
     return With({{{0, -R - 1, 0}, R, kGreen}, {{0, 0, 4}, 1, kRed}, {{2, -0.5, 6}, 0.5, kBlue}});
 }
 
-// The scenes that defeat the double filter (tests/data/scenes/ holds larger ones): n spheres
-// sharing a center, radii one ulp apart upward or downward from r.
+// The scenes that defeat the double filter (tests/data/make_scenes.cpp writes larger ones): n
+// spheres sharing a center, radii one ulp apart upward or downward from r.
 Scene Concentric(int n, Vec3<double> center, double r, bool up, double V = 1, double d = 1) {
     Scene scene = With({}, V, V, d);
     for (int i = 0; i < n; ++i) {
@@ -127,7 +127,8 @@ Scene NearPlane(int n, Vec3<double> center, double r, int at, double d = 1) {
     return scene;
 }
 
-// The kinds of tests/data/scenes/ with few spheres, at the sizes the cross-checks afford.
+// The kinds of tests/data/make_scenes.cpp's scenes with few spheres, at the sizes the cross-checks
+// afford.
 std::vector<Scene> SmallAdversarialScenes() {
     const double R = 1e15, R2 = 0x1.1p48, R3 = 7.0000000000000125e14;
     return {Concentric(200, {0, 0, 3}, 1, true),
@@ -609,7 +610,7 @@ TEST_CASE("exact: filtered equals unfiltered on small scenes that defeat the dou
 }
 
 TEST_SUITE("slow") {
-    TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes of tests/data/scenes") {
+    TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes") {
         // 10000 spheres one ulp apart, full mantissas, a sphere almost the projection plane
         // among spheres behind the camera: 17 x 13, every pixel against pure GMP.
         for (const char* name :
@@ -618,7 +619,7 @@ TEST_SUITE("slow") {
               "near_plane_10000", "near_plane_5000_last", "near_plane_2000_inside"}) {
             CAPTURE(name);
             const Scene scene =
-                LoadSceneFile(std::string(CGFS_SOURCE_DIR "/tests/data/scenes/") + name + ".scene");
+                LoadSceneFile(std::string(CGFS_TEST_SCENES_DIR "/") + name + ".scene");
             CheckFilteredEqualsUnfiltered(scene, 17, 13);
         }
     }

@@ -1,6 +1,7 @@
 // What the exact image costs where it once ran away: the probe of a root whose formula
 // cancels (RoundToLongDouble's bounded search), in every variant at the ends of its range,
-// and the staged decision on scenes that defeat the double filter (tests/data/scenes/).
+// and the staged decision on scenes that defeat the double filter (tests/data/make_scenes.cpp
+// writes them at build time).
 
 #include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
 #include "chapter02_basic/exact/rational.h"
@@ -195,7 +196,7 @@ long double NearestFor(const Variant& variant, const Scene& scene) {
     }
 }
 
-const std::string kScenes = CGFS_SOURCE_DIR "/tests/data/scenes/";
+const std::string kScenes = CGFS_TEST_SCENES_DIR "/";
 const std::vector<std::string> kAdversarial = {
     "concentric_ulp_10000", "concentric_ulp_3000_down", "concentric_ulp_1000_inside",
     "full_mantissa_10000",  "full_mantissa_4000_down",  "full_mantissa_1500_inside",
@@ -378,7 +379,7 @@ TEST_CASE("exact cost: the scenes that defeat the double filter send little to G
 TEST_CASE("exact cost: the exact probe of a 10000-sphere scene is linear in the spheres") {
     // Each sphere's own decision once built a scene of every sphere, 10^8 rational copies
     // in all (some 40 s); the probe's choice must still be the exact image's.
-    const std::string path = CGFS_SOURCE_DIR "/tests/data/scenes/concentric_ulp_10000.scene";
+    const std::string path = CGFS_TEST_SCENES_DIR "/concentric_ulp_10000.scene";
     ScenePlaces places;
     const Scene scene = LoadSceneFile(path, &places);
     const SceneDecimals decimals = DecimalsOf(places);

@@ -69,7 +69,7 @@ TEST_CASE("exact fast: the reference image on every shipped and extreme scene") 
 }
 
 TEST_CASE("exact fast: the reference image on the adversarial scenes, 3 threads") {
-    for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/data/scenes")) {
+    for (const auto& file : ScenesIn(CGFS_TEST_SCENES_DIR)) {
         CAPTURE(file.filename().string());
         CHECK(FastAgainstReference(Loaded(file), 17, 13, 3) == 0);
     }

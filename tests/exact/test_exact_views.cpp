@@ -122,7 +122,7 @@ TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene
 }
 
 TEST_CASE("exact views: the unfiltered views' pixels on the adversarial scenes") {
-    for (const auto& file : ScenesIn(CGFS_SOURCE_DIR "/tests/data/scenes")) {
+    for (const auto& file : ScenesIn(CGFS_TEST_SCENES_DIR)) {
         CAPTURE(file.filename().string());
         const WrittenScene s = Loaded(file);
         for (View view : kViews)
