@@ -1,13 +1,17 @@
 # The accuracy study: every variant on the default and the extreme scenes,
 # timed and compared pixel for pixel with the exact image (docs/accuracy.md).
 # And the performance page (docs/performance.md): the ladder to the fastest exact image.
-add_library(cgfs_bench STATIC bench_common.cpp ladder.cpp)
-
+# What both share (bench_common.h); the performance page's ladder, which its test re-renders.
+add_library(cgfs_bench STATIC bench_common.cpp)
 target_link_libraries(cgfs_bench PUBLIC cgfs_program)
-add_executable(accuracy_study accuracy_study.cpp)
+add_library(cgfs_ladder STATIC performance/ladder.cpp)
+target_link_libraries(cgfs_ladder PUBLIC cgfs_program)
+add_executable(accuracy_study accuracy/main.cpp accuracy/conclusions.cpp accuracy/options.cpp
+  accuracy/report.cpp accuracy/study.cpp accuracy/summary.cpp)
 target_link_libraries(accuracy_study PRIVATE cgfs_bench)
-add_executable(performance performance.cpp)
-target_link_libraries(performance PRIVATE cgfs_bench)
+add_executable(performance performance/main.cpp performance/measure.cpp
+  performance/options.cpp performance/plot.cpp performance/report.cpp performance/timing.cpp)
+target_link_libraries(performance PRIVATE cgfs_bench cgfs_ladder)
 
 # The report names the flags the chapter's code was built with.
 get_property(cgfs_study_options DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTY COMPILE_OPTIONS)

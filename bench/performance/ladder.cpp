@@ -1,4 +1,4 @@
-#include "bench/ladder.h"
+#include "bench/performance/ladder.h"
 
 #include "chapter02_basic/canvas_to_viewport.h"
 #include "chapter02_basic/exact/fast/footprint.h"

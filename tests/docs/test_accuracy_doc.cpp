@@ -117,7 +117,7 @@ bool IsVariantName(const std::string& name) {
 
 Page ParsePage() {
     std::ifstream in(kDoc);
-    REQUIRE_MESSAGE(in, kDoc << " is missing; regenerate it (see bench/accuracy_study.cpp)");
+    REQUIRE_MESSAGE(in, kDoc << " is missing; regenerate it (see bench/accuracy/)");
     Page page;
     std::vector<std::string> glance_columns;
     bool in_split = false; // inside "Input rounding and arithmetic, at a glance"

@@ -1,7 +1,8 @@
 // docs/performance.md's image claims, rendered again: every row of "The images are the same"
-// with the ladder's own step (bench/ladder.h), against its reference. Never its timings.
+// with the ladder's own step (bench/performance/ladder.h), against its reference. Never its
+// timings.
 
-#include "bench/ladder.h"
+#include "bench/performance/ladder.h"
 #include "chapter02_basic/program/scene_file.h"
 
 #include <doctest/doctest.h>

@@ -1,0 +1,59 @@
+#include "bench/performance/options.h"
+
+#include "bench/bench_common.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace cgfs::performance {
+
+const char* const kCommand = "cmake --preset default && cmake --build --preset default && "
+                             "build/default/bench/performance --write-docs docs";
+
+namespace {
+
+const char* kUsage =
+    R"(Usage: performance [--write-docs DIR] [--reps N] [--quick] [--program PATH]
+
+Measures the ladder from Listing 2-2 in double to the fastest exact image, the
+cost as canvas, spheres and threads grow, and whole -o runs of the program, and
+prints the page; with --write-docs, writes DIR/performance.md and its plots.
+
+  --write-docs DIR   write DIR/performance.md and DIR/images/perf_*.svg
+  --reps N           odd number of timed runs of each measurement (default 5)
+  --quick            small sizes only, to check the tool (numbers meaningless)
+  --program PATH     the chapter's program for whole runs (default: this build's)
+)";
+
+} // namespace
+
+Options ParseOptions(int argc, char** argv) {
+    Options options;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc)
+                throw BenchOptionError("option '" + arg + "' needs a value");
+            return argv[++i];
+        };
+        if (arg == "--write-docs")
+            options.docs = value();
+        else if (arg == "--reps")
+            options.reps = ParseInt(arg, value(), 1, 999);
+        else if (arg == "--quick")
+            options.quick = true;
+        else if (arg == "--program")
+            options.program = value();
+        else if (arg == "-h" || arg == "--help") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else
+            throw BenchOptionError("unknown option '" + arg + "'");
+    }
+    if (options.reps % 2 == 0)
+        throw BenchOptionError("--reps " + std::to_string(options.reps) +
+                               ": must be odd, for a median");
+    return options;
+}
+} // namespace cgfs::performance
