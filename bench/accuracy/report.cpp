@@ -113,7 +113,7 @@ void SceneSection(std::ostream& md, const SceneResult& r, bool extreme) {
     for (const Measurement& m : r.measurements)
         if (m.refused)
             md << "\n" << Name(m.variant) << " refuses the scene: \"" << *m.refused << "\"\n";
-    const ExactStats& s = r.exact_stats;
+    const ExactImageStats& s = r.exact_stats;
     md << "\nThe exact image's filter decided " << (s.pixels - s.pixels_settled_exactly) << " of "
        << s.pixels << " pixels; GMP rationals settled " << s.pixels_settled_exactly << ".\n";
     for (const Measurement& m : r.measurements)
@@ -191,7 +191,7 @@ void ExactStages(std::ostream& md, const std::vector<SceneResult>& results) {
           "| scene | pixels | one pass | sphere by sphere | double-double | GMP | "
           "decided in floating point |\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const SceneResult& r : results) {
-        const ExactStats& s = r.exact_stats;
+        const ExactImageStats& s = r.exact_stats;
         const double decided = 100.0 * double(s.pixels - s.pixels_settled_exactly) /
                                double(std::max<std::uint64_t>(s.pixels, 1));
         md << "| " << r.scene.name << " | " << s.pixels << " | " << s.by_filter << " | "
@@ -205,7 +205,7 @@ void ExactStages(std::ostream& md, const std::vector<SceneResult>& results) {
           "| scene | pixels | background, no ray | filter | sphere by sphere | double-double | GMP "
           "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const SceneResult& r : results) {
-        const ExactStats& s = r.fast_stats;
+        const ExactImageStats& s = r.fast_stats;
         md << "| " << r.scene.name << " | " << s.pixels << " | " << s.by_footprint << " | "
            << s.by_filter << " | " << s.by_sifting << " | " << s.by_double_double << " | "
            << s.pixels_settled_exactly << " |\n";

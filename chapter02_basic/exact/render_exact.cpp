@@ -23,7 +23,7 @@ Color ColorOf(const Scene& scene, int sphere) {
 
 // Listing 2-2's loops and PutPixel, the columns shared among threads, one tracer each;
 // the filter first, GMP only for what no stage decides.
-void RenderExact(const WrittenScene& written, Canvas& canvas, ExactStats* stats,
+void RenderExact(const WrittenScene& written, Canvas& canvas, ExactImageStats* stats,
                  const RenderControl& control) {
     Scene scene;
     const ExactNumbers numbers = NumbersWithoutRepeats(written, scene);

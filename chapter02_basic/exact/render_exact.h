@@ -10,9 +10,9 @@
 
 namespace cgfs {
 
-// How often the floating-point filter could not decide a pixel, and which stage
-// (docs/exact.md, "The staged decision") settled each of the others.
-struct ExactStats {
+// A whole image's counts: how often the floating-point filter could not decide a pixel, and which
+// stage (docs/exact.md, "The staged decision") settled each of the others.
+struct ExactImageStats {
     std::uint64_t pixels = 0, pixels_settled_exactly = 0;
     std::uint64_t by_filter = 0, by_sifting = 0, by_double_double = 0;
     std::uint64_t by_footprint = 0; // RenderExactFast: background with no sphere to test
@@ -24,7 +24,7 @@ struct ExactStats {
 // with a proven error bound decides most pixels; GMP rationals settle the rest.
 // Throws std::invalid_argument for a scene with a non-finite value or d <= 0, or with
 // decimals that are not its own (NumbersOf).
-void RenderExact(const WrittenScene& scene, Canvas& canvas, ExactStats* stats = nullptr,
+void RenderExact(const WrittenScene& scene, Canvas& canvas, ExactImageStats* stats = nullptr,
                  const RenderControl& control = {});
 
 // The same decisions, every one made in GMP rationals, no filter (for the cross-check).

@@ -14,8 +14,9 @@
 
 namespace cgfs {
 
-// Which stage settled how many pixels, and how many spheres the later stages were handed.
-struct ExactStageStats {
+// One tracer's counts: which stage settled how many pixels, and how many spheres the later
+// stages were handed.
+struct ExactTracerStats {
     std::uint64_t pixels = 0;
     std::uint64_t by_filter = 0;                // the double filter's one pass (ExactFilter::Trace)
     std::uint64_t by_sifting = 0;               // sphere by sphere in double (ExactFilter::Sift)
@@ -46,7 +47,7 @@ class ExactStagedTracer {
         return Settle(x, y);
     }
 
-    const ExactStageStats& Stats() const { return stats_; }
+    const ExactTracerStats& Stats() const { return stats_; }
 
   private:
     int Settle(int x, int y); // the later stages, for a pixel the one pass left undecided
@@ -56,7 +57,7 @@ class ExactStagedTracer {
     bool filtered_; // the floating-point stages' bounds are proven for this scene and canvas
     ExactDoubleDouble double_double_;
     std::vector<Contender> contenders_;
-    ExactStageStats stats_;
+    ExactTracerStats stats_;
 };
 
 // NumbersOf(written), with every sphere that has the center and radius of an earlier one, as

@@ -198,7 +198,7 @@ void CheckAgainstIntegers(const std::string& file, int Cw, int Ch) {
     CAPTURE(Ch);
     const IntegerScene s = ReadIntegers(file);
     Canvas exact(Cw, Ch);
-    ExactStats stats;
+    ExactImageStats stats;
     RenderExact(s.written, exact, &stats, {});
     CHECK(DifferingPixels(exact, RenderIntegers(s, Cw, Ch)) == 0);
     // The filter still decides almost every pixel.

@@ -61,7 +61,7 @@ Color BookPixel(const Scene& scene, int Cw, int Ch, int x, int y) {
 
 // Filtered and unfiltered exact images of one scene, every pixel compared.
 void CheckFilteredEqualsUnfiltered(const Scene& scene, int Cw, int Ch,
-                                   ExactStats* stats = nullptr) {
+                                   ExactImageStats* stats = nullptr) {
     Canvas filtered(Cw, Ch), unfiltered(Cw, Ch);
     RenderExact(scene, filtered, stats);
     RenderExactUnfiltered(scene, unfiltered);
@@ -257,7 +257,7 @@ TEST_CASE("exact: rays exactly tangent are hits (disc = 0)") {
                     CHECK(TraceRayExact(scene, 60, 60, x, y).sphere == 0);
                 }
         CHECK(tangent == 20);
-        ExactStats stats;
+        ExactImageStats stats;
         CheckFilteredEqualsUnfiltered(scene, 60, 60, &stats);
         CHECK(stats.pixels_settled_exactly >= 20);
     }
@@ -380,7 +380,7 @@ TEST_CASE("exact: the camera inside a sphere, spheres behind the camera") {
     CheckFilteredEqualsUnfiltered(scene, 64, 64);
     SUBCASE("the camera exactly on a huge sphere's surface: c = 0, decided in double") {
         const Scene on = With({{{0, 0, 1e30}, 1e30, kRed}});
-        ExactStats stats;
+        ExactImageStats stats;
         CheckFilteredEqualsUnfiltered(on, 32, 32, &stats);
         CHECK(stats.pixels_settled_exactly == 0); // c is exact per sphere, its bound 0
         Canvas canvas(32, 32);
@@ -411,7 +411,7 @@ TEST_CASE("exact: bad scenes are refused, out-of-range scenes are settled exactl
     CHECK(ExactFilter::Applies(Figure2_10Scene(), 600, 600));
     CHECK(ExactFilter::Applies(With({{{1e30, -1e-30, 0}, 1e30, kRed}}, 1e-30, 1e30, 1e30), 16384,
                                16384));
-    ExactStats stats;
+    ExactImageStats stats;
     Canvas small(16, 16), unit(16, 16);
     RenderExact(tiny, small, &stats);
     CHECK(stats.pixels == 256);
@@ -423,7 +423,7 @@ TEST_CASE("exact: bad scenes are refused, out-of-range scenes are settled exactl
 
 TEST_CASE("exact: the filter decides almost every pixel of the Figure 2-10 scene") {
     const Scene scene = Figure2_10Scene();
-    ExactStats stats;
+    ExactImageStats stats;
     Canvas exact(600, 600), book(600, 600);
     RenderExact(scene, exact, &stats);
     CHECK(stats.pixels == 360000);
@@ -438,7 +438,7 @@ TEST_CASE("exact: the filter decides almost every pixel of the Figure 2-10 scene
 }
 
 TEST_CASE("exact: filtered equals unfiltered on the default scene, 64 x 64") {
-    ExactStats stats;
+    ExactImageStats stats;
     CheckFilteredEqualsUnfiltered(Figure2_10Scene(), 64, 64, &stats);
     CHECK(stats.pixels == 4096);
     CHECK(stats.pixels_settled_exactly >= 1); // (0, 0) is tangent to the red sphere
@@ -449,7 +449,7 @@ TEST_CASE("exact: a repeated sphere is left out, not settled in GMP") {
     // The blue copy of the red sphere never wins TraceRay's strict <; left out, the
     // filter needs GMP only as often as for the scene written without it.
     Canvas filtered(32, 32), unfiltered(32, 32), without_copy(32, 32);
-    ExactStats stats, stats_without_copy;
+    ExactImageStats stats, stats_without_copy;
     RenderExact(Duplicates(), filtered, &stats);
     RenderExactUnfiltered(Duplicates(), unfiltered);
     RenderExact(With({Duplicates().spheres[0], Duplicates().spheres[2]}), without_copy,
@@ -602,7 +602,7 @@ TEST_CASE("exact: filtered equals unfiltered on small scenes that defeat the dou
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         CAPTURE(i);
         REQUIRE(ExactFilter::Applies(scenes[i], 24, 24));
-        ExactStats stats;
+        ExactImageStats stats;
         CheckFilteredEqualsUnfiltered(scenes[i], 24, 24, &stats);
         CHECK(stats.pixels_settled_exactly <= 4); // the one pixel where f(1) = 0, at most
         CheckFilteredEqualsUnfiltered(scenes[i], 17, 13);
@@ -685,7 +685,7 @@ TEST_SUITE("slow") {
     TEST_CASE("exact: filtered equals unfiltered on hard scenes, 64 x 64") {
         for (double distance : {1e4, 1e6, 1e8}) {
             CAPTURE(distance);
-            ExactStats stats;
+            ExactImageStats stats;
             CheckFilteredEqualsUnfiltered(Telephoto(distance), 64, 64, &stats);
             CHECK(stats.by_filter == stats.pixels); // Lagrange's form: the one pass decides all
         }

@@ -357,7 +357,7 @@ TEST_CASE("exact cost: the scenes that defeat the double filter send little to G
         ExactStagedTracer tracer(scene, kW, kH);
         int hit = 0;
         ForEachCanvasPixel(kW, kH, [&](int x, int y) { hit += tracer.Trace(x, y) >= 0; });
-        const ExactStageStats& stats = tracer.Stats();
+        const ExactTracerStats& stats = tracer.Stats();
         CHECK(stats.pixels == kW * kH);
         CHECK(hit > kW * kH / 8);
         // The filter's one pass fails on most pixels the spheres cover ...
@@ -368,7 +368,7 @@ TEST_CASE("exact cost: the scenes that defeat the double filter send little to G
         // and double-double sees a small part of the spheres of each undecided pixel.
         const std::uint64_t undecided = stats.pixels - stats.by_filter;
         CHECK(stats.spheres_in_double_double <= undecided * scene.spheres.size() / 10);
-        ExactStats exact_stats;
+        ExactImageStats exact_stats;
         Canvas canvas(kW, kH);
         RenderExact(scene, canvas, &exact_stats);
         CHECK(exact_stats.pixels_settled_exactly == stats.by_rationals);

@@ -215,7 +215,7 @@ TEST_CASE("exact fast: a footprint holds every pixel its sphere covers, and insi
 TEST_CASE("exact fast: tiles no footprint touches are background without a ray") {
     const WrittenScene s = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
     Canvas canvas(600, 600);
-    ExactStats stats;
+    ExactImageStats stats;
     RenderExactFast(s, canvas, &stats, {});
     CHECK(stats.pixels == 600u * 600u);
     CHECK(stats.by_footprint + stats.by_filter + stats.by_sifting + stats.by_double_double +
@@ -224,7 +224,7 @@ TEST_CASE("exact fast: tiles no footprint touches are background without a ray")
     // The three boxes, in whole tiles, leave 42% of the canvas to the background.
     CHECK(stats.by_footprint > 600u * 600u * 2 / 5);
     // Fewer spheres per pixel leave the later stages no more pixels than the reference's.
-    ExactStats reference;
+    ExactImageStats reference;
     RenderExact(s, canvas, &reference, {});
     CHECK(stats.pixels_settled_exactly <= reference.pixels_settled_exactly);
     CHECK(stats.by_filter + stats.by_footprint >= reference.by_filter);

@@ -24,7 +24,7 @@ struct alignas(64) Worker {
 
 } // namespace
 
-void RenderExactFast(const WrittenScene& written, Canvas& canvas, ExactStats* stats,
+void RenderExactFast(const WrittenScene& written, Canvas& canvas, ExactImageStats* stats,
                      const RenderControl& control, const FastExactSteps& steps) {
     Scene scene;
     const ExactNumbers numbers = NumbersWithoutRepeats(written, scene);
@@ -146,7 +146,7 @@ void RenderExactFast(const WrittenScene& written, Canvas& canvas, ExactStats* st
             stats->by_filter += worker.by_lanes;
             stats->pixels += worker.by_footprint + worker.by_lanes;
             if (worker.stages) {
-                const ExactStageStats& s = worker.stages->Stats();
+                const ExactTracerStats& s = worker.stages->Stats();
                 stats->pixels += s.pixels;
                 stats->pixels_settled_exactly += s.by_rationals;
                 stats->by_filter += s.by_filter;

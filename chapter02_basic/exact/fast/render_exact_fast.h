@@ -16,7 +16,7 @@ struct FastExactSteps {
     int lanes =
         0; // the filter's vector width, 2, 4 or 8 (as far as the machine runs it), 0: widest
 };
-void RenderExactFast(const WrittenScene& scene, Canvas& canvas, ExactStats* stats = nullptr,
+void RenderExactFast(const WrittenScene& scene, Canvas& canvas, ExactImageStats* stats = nullptr,
                      const RenderControl& control = {}, const FastExactSteps& steps = {});
 
 } // namespace cgfs
