@@ -46,32 +46,35 @@ void MeasureLadder(const Written& s, int size, int reps, std::vector<LadderRow>&
     }
 }
 
-} // namespace
+// What every measurement of the page needs: the results it fills, the run's options, the
+// scenes, and the progress line.
+struct Run {
+    Results& r;
+    int reps;
+    bool quick;
+    std::string program; // the chapter's program, for whole runs
+    std::filesystem::path root;
+    Written figure, spheres;
+    std::function<void(double)> step; // the share of the whole run a measurement took
 
-void Measure(Results& r, const Options& options, ProgressLine& progress) {
-    const int reps = options.reps;
-    const bool quick = options.quick;
-    const fs::path root = CGFS_SOURCE_DIR;
-    const Written figure = Loaded(root / "chapter02_basic/scenes/figure_2_10.scene");
-    const Written spheres = Loaded(root / "bench/scenes/random_2000.scene");
-    r.machine = ThisMachine();
-    r.threads_reps = 2 * reps + 1, r.threads_exact_reps = 8 * reps + 1;
-    r.lanes = LaneWidth();
-    if (quick)
-        r.ladder_size = r.spheres_ladder_size = r.claim_size_spheres = r.threads_size =
-            r.extreme_size = r.whole_size = r.spheres_size = r.views_size = 48;
-    double done = 0;
-    const auto step = [&](double share) {
-        done += share;
-        progress.Update(std::min(1.0, done));
-    };
+    void Ladders();   // the two ladders, and the images each step renders
+    void Threads();   // two threads against one, in-process, on Figure 2-10
+    void Extremes();  // every extreme scene, double/book against exact, one thread
+    void Views();     // the discriminant, regions and depth views, double/book against exact
+    void WholeRuns(); // whole -o runs of the program on the 2,000 spheres
+    void Growth();    // the cost as the canvas, the spheres and the threads grow
+    void Splits();    // where a -o run's time goes besides the render
+};
 
+void Run::Ladders() {
     MeasureLadder(figure, r.ladder_size, reps, r.ladder_figure, r.claims, r.ladder_size);
     step(0.05);
     MeasureLadder(spheres, r.spheres_ladder_size, reps, r.ladder_spheres, r.claims,
                   r.claim_size_spheres);
     step(0.25);
+}
 
+void Run::Threads() {
     {
         Canvas a(r.threads_size, r.threads_size), b(r.threads_size, r.threads_size);
         Canvas c(r.threads_size, r.threads_size), d(r.threads_size, r.threads_size);
@@ -83,7 +86,9 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         r.book_1 = book[0], r.book_2 = book[1], r.exact_1 = exact[0], r.exact_2 = exact[1];
     }
     step(0.05);
+}
 
+void Run::Extremes() {
     std::vector<fs::path> extreme;
     for (const auto& entry : fs::directory_iterator(root / "chapter02_basic/scenes/extreme"))
         if (entry.path().extension() == ".scene")
@@ -97,7 +102,9 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         r.extremes.emplace_back(s.name, ms[0], ms[1]);
     }
     step(0.05);
+}
 
+void Run::Views() {
     for (View view : {View::discriminant, View::regions, View::depth}) {
         Canvas a(r.views_size, r.views_size), b(r.views_size, r.views_size);
         const auto paints = [&, view](const Variant& variant, Canvas& canvas) {
@@ -108,7 +115,9 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         r.views.emplace_back(Name(view), ms[0], ms[1]);
     }
     step(0.05);
+}
 
+void Run::WholeRuns() {
     {
         const fs::path out =
             fs::temp_directory_path() / ("cgfs-performance-" + std::to_string(getpid()) + ".ppm");
@@ -119,8 +128,8 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         const std::string size = std::to_string(r.whole_size) + "x" + std::to_string(r.whole_size);
         const auto run = [&](const std::string& precision, int threads) {
             return [&, precision, threads] {
-                WholeRun(options.program, {scene, "-o", out.string(), "--size", size, "--precision",
-                                           precision, "--threads", std::to_string(threads)});
+                WholeRun(program, {scene, "-o", out.string(), "--size", size, "--precision",
+                                   precision, "--threads", std::to_string(threads)});
             };
         };
         const std::vector<double> ms =
@@ -131,7 +140,9 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         fs::remove(out, ignored);
     }
     step(0.2);
+}
 
+void Run::Growth() {
     // The cost as the canvas grows, on Figure 2-10, one thread.
     const FastExactSteps no_footprints{false, false, 0};
     std::vector<Series> pixels = {
@@ -197,7 +208,9 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
     }
     r.by_threads = threads;
     step(0.05);
+}
 
+void Run::Splits() {
     // Where a -o run's time goes, on Figure 2-10 in double/book on every hardware thread.
     for (int n : quick ? std::vector<int>{48} : std::vector<int>{2400, 8192}) {
         for (ImageFormat format : {ImageFormat::ppm, ImageFormat::png}) {
@@ -226,8 +239,8 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
                      ::close(fd);
                  },
                  [&] {
-                     WholeRun(options.program, {"-o", out.string(), "--size",
-                                                std::to_string(n) + "x" + std::to_string(n)});
+                     WholeRun(program, {"-o", out.string(), "--size",
+                                        std::to_string(n) + "x" + std::to_string(n)});
                  }},
                 std::min(reps, 3));
             r.splits.push_back({n, ext, ms[0], ms[1], ms[2], ms[3], ms[4]});
@@ -237,4 +250,34 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
         step(0.05);
     }
 }
+
+} // namespace
+
+void Measure(Results& r, const Options& options, ProgressLine& progress) {
+    const int reps = options.reps;
+    const bool quick = options.quick;
+    const fs::path root = CGFS_SOURCE_DIR;
+    const Written figure = Loaded(root / "chapter02_basic/scenes/figure_2_10.scene");
+    const Written spheres = Loaded(root / "bench/scenes/random_2000.scene");
+    r.machine = ThisMachine();
+    r.threads_reps = 2 * reps + 1, r.threads_exact_reps = 8 * reps + 1;
+    r.lanes = LaneWidth();
+    if (quick)
+        r.ladder_size = r.spheres_ladder_size = r.claim_size_spheres = r.threads_size =
+            r.extreme_size = r.whole_size = r.spheres_size = r.views_size = 48;
+    double done = 0;
+    const auto step = [&](double share) {
+        done += share;
+        progress.Update(std::min(1.0, done));
+    };
+    Run run{r, reps, quick, options.program, root, figure, spheres, step};
+    run.Ladders();
+    run.Threads();
+    run.Extremes();
+    run.Views();
+    run.WholeRuns();
+    run.Growth();
+    run.Splits();
+}
+
 } // namespace cgfs::performance
