@@ -53,8 +53,8 @@ inline const Variant kExact{Precision::exact, Quadratic::book};
 
 struct SceneResult {
     StudyScene scene;
-    std::vector<Measurement> measurements; // in AllVariants() order
-    ExactImageStats exact_stats, fast_stats;    // RenderExact's, and RenderExactFast's for one image
+    std::vector<Measurement> measurements;   // in AllVariants() order
+    ExactImageStats exact_stats, fast_stats; // RenderExact's, and RenderExactFast's for one image
     // The exact images: of the scene as written, of its doubles, of those rounded to float.
     std::optional<Canvas> exact, exact_of_doubles, exact_of_floats;
     // The exact image of the numbers the variant computes with.
