@@ -3,8 +3,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -91,4 +93,47 @@ TEST_CASE("layers: every include is rooted, and none points up") {
         CHECK(to >= 0);
         CHECK(to <= from);
     }
+}
+
+TEST_CASE("layers: GMP is the exact folder's alone") {
+    // Which files name GMP, directly or through the project's headers they include.
+    const fs::path root = CGFS_SOURCE_DIR;
+    std::vector<std::string> files;
+    std::vector<std::vector<std::string>> targets;
+    std::vector<bool> names_gmp;
+    for (const char* top : {"common", "chapter02_basic"})
+        for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+            const std::string ext = entry.path().extension().string();
+            if (ext != ".h" && ext != ".cpp")
+                continue;
+            files.push_back(fs::relative(entry.path(), root).generic_string());
+            std::ifstream in(entry.path());
+            const std::string text{std::istreambuf_iterator<char>(in), {}};
+            names_gmp.push_back(text.find("<gmpxx.h>") != std::string::npos ||
+                                text.find("<gmp.h>") != std::string::npos);
+            targets.emplace_back();
+            const std::regex include_line(R"re(#\s*include\s*"([^"]+)")re");
+            for (auto it = std::sregex_iterator(text.begin(), text.end(), include_line);
+                 it != std::sregex_iterator(); ++it)
+                targets.back().push_back((*it)[1].str());
+        }
+    // Spread through the includes until nothing changes.
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t i = 0; i < files.size(); ++i)
+            for (const std::string& target : targets[i]) {
+                const auto at = std::find(files.begin(), files.end(), target);
+                if (!names_gmp[i] && at != files.end() && names_gmp[at - files.begin()])
+                    names_gmp[i] = changed = true;
+            }
+    }
+    int in_exact = 0;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        CAPTURE(files[i]);
+        const bool exact = files[i].rfind("chapter02_basic/exact/", 0) == 0;
+        in_exact += exact && names_gmp[i];
+        if (!exact)
+            CHECK_FALSE(names_gmp[i]);
+    }
+    CHECK(in_exact > 5); // rational.h, filter.h, ... and the files that use them
 }

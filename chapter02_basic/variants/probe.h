@@ -4,6 +4,7 @@
 
 #include "chapter02_basic/arithmetic/quadratic_coefficients.h"
 #include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/exact/probe_report.h"
 #include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/scene.h"
 #include "chapter02_basic/variants/variant.h"
@@ -125,35 +126,6 @@ ProbeResult Probe(const WrittenScene& scene, int Cw, int Ch, int x, int y, const
 // "C = (0, -150): sphere 0, t = 2.1176470588235294" or "C = (0, 299): background",
 // t with the digits that round-trip in the variant's precision.
 std::string ProbeSummary(const ProbeResult& result, const Variant& variant);
-
-// A root as the probe reports it: its value, its region of Table 2-1, and Listing 2-4's test.
-struct RootReport {
-    std::string name; // "t1", "t2"; "t1, rounded" under exact
-    std::string value, region, in_range;
-};
-
-// Listing 2-5's values for one sphere as the probe prints them, in the variant's own
-// digits (rationals under exact).
-struct SphereReport {
-    std::string center, radius, color, CO, a, b, c, discriminant;
-    std::string count;             // exact only: how many roots ("two", ...)
-    std::vector<RootReport> roots; // t1, t2; none under exact when the ray misses
-};
-
-// Every value --probe prints for one pixel, which the probe's text and the window's
-// strip both read.
-struct ProbeReport {
-    std::string variant;
-    int Cw = 0, Ch = 0, Cx = 0, Cy = 0, Sx = 0, Sy = 0;
-    std::string Vw, Vh, d;
-    double fov_x = 0, fov_y = 0; // degrees
-    std::string O, Vx, Vy, Vz, D, t_min, t_max;
-    std::string discriminant_name; // "discriminant = b^2 - 4ac", or the stable form
-    std::vector<SphereReport> spheres;
-    int closest_sphere = -1; // -1 for NULL, the background
-    std::string closest_t_name, closest_t;
-    Color color;
-};
 
 // The report of canvas pixel (x, y) of a Cw x Ch canvas, in the variant's arithmetic;
 // throws PixelOffCanvas off the canvas. exact takes the scene as written.

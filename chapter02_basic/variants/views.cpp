@@ -3,16 +3,12 @@
 #include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
 #include "chapter02_basic/arithmetic/quadratic_coefficients.h"
 #include "chapter02_basic/canvas_to_viewport.h"
-#include "chapter02_basic/exact/depth.h"
+#include "chapter02_basic/exact/exact_views.h"
 #include "chapter02_basic/exact/fast/render_exact_fast.h"
-#include "chapter02_basic/exact/filter.h"
-#include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/intersect_ray_sphere.h"
 #include "chapter02_basic/parallel/render_parallel.h"
 #include "chapter02_basic/trace_ray.h"
 #include "chapter02_basic/variants/probe.h"
-
-#include <gmpxx.h>
 
 #include <algorithm>
 #include <atomic>
@@ -28,23 +24,21 @@ namespace {
 
 using namespace view_colors;
 
-enum class Region { none, behind, before_plane, in_scene };
-
-Region RegionOf(long double t) {
+RootRegion RegionOf(long double t) {
     if (!(t < std::numeric_limits<long double>::infinity()))
-        return Region::none;
-    return t < 0 ? Region::behind : t < 1 ? Region::before_plane : Region::in_scene;
+        return RootRegion::none;
+    return t < 0 ? RootRegion::behind : t < 1 ? RootRegion::before_plane : RootRegion::in_scene;
 }
 
-Color RegionColor(Region region, const Scene& scene) {
+Color RegionColor(RootRegion region, const Scene& scene) {
     switch (region) {
-    case Region::behind:
+    case RootRegion::behind:
         return kBehind;
-    case Region::before_plane:
+    case RootRegion::before_plane:
         return kBeforePlane;
-    case Region::in_scene:
+    case RootRegion::in_scene:
         return kInScene;
-    case Region::none:
+    case RootRegion::none:
         break;
     }
     return scene.background_color;
@@ -213,71 +207,14 @@ void RenderRoundedView(View view, const Scene& scene, Canvas& canvas, ViewStats*
     RingTangents(canvas, tangents);
 }
 
-// E11 in rationals, for the ray D of one pixel: a t^2 - 2 beta t + c = 0 with
-// CO = -C, so beta = <C, D>; disc = beta^2 - a c has the sign of E13's.
-struct ExactQuadratic {
-    mpq_class a, beta, disc, Dx, Dy;
-};
-
-// Table 2-1's region of the smaller root t1 = (beta - sqrt(disc)) / a of a sphere with
-// disc >= 0, from the exact sign of c and the filter's signs: t1 < 0 when c < 0 or beta < 0,
-// t1 < 1 when beta - a < 0 or f(1) < 0 (docs/views.md, "regions"); empty when a sign it needs
-// is open.
-std::optional<Region> FilteredRegion(int c, const ExactFilter::Signs& f) {
-    if (c < 0)
-        return Region::behind;
-    if (f.beta == 0)
-        return std::nullopt;
-    if (f.beta < 0)
-        return Region::behind;
-    if (f.beta_minus_a < 0)
-        return Region::before_plane;
-    if (f.beta_minus_a == 0 || f.f1 == 0)
-        return std::nullopt;
-    return f.f1 < 0 ? Region::before_plane : Region::in_scene;
-}
-
 // `filtered`: the filter decides what it can, as RenderView does; otherwise every decision
 // is made in rationals.
 void RenderExactView(View view, const WrittenScene& written, Canvas& canvas, ViewStats* stats,
                      const RenderControl& control, bool filtered) {
     const Scene& scene = written.scene;
-    const ExactNumbers numbers = NumbersOf(written);
     const int Cw = canvas.Cw(), Ch = canvas.Ch();
-    if (view == View::depth) {
-        const ExactScene exact(numbers, Cw, Ch);
-        // The filter's sphere and the long double root where they are certain; rationals
-        // for the rest.
-        const ExactFilter filter(scene, numbers, Cw, Ch);
-        const ExactDepth depth(numbers, Cw, Ch);
-        filtered = filtered && filter.Applies() && depth.Applies();
-        const auto rational = [&](int x, int y) {
-            ExactRoot root;
-            if (exact.Trace(x, y, &root) < 0)
-                return std::numeric_limits<double>::infinity();
-            return static_cast<double>(RoundToLongDouble(root));
-        };
-        PaintDepth(
-            scene, canvas, stats, control,
-            [&](int x, int y) {
-                if (filtered) {
-                    int side = 0;
-                    const int sphere = filter.Trace(x, y, &side);
-                    if (sphere == -1)
-                        return DepthBounds{std::numeric_limits<double>::infinity(),
-                                           std::numeric_limits<double>::infinity()};
-                    if (sphere >= 0)
-                        if (const std::optional<DepthInterval<double>> b =
-                                depth.Depth(x, y, sphere, side))
-                            return DepthBounds{b->low, b->high};
-                }
-                const double t = rational(x, y);
-                return DepthBounds{t, t};
-            },
-            rational);
-        return;
-    }
     if (view == View::viewport) {
+        CheckExactScene(written);
         // V_x / V_w = C_x / C_w exactly, so the ramp's rounding is done in integers.
         const auto ramp = [](long c, long C) {
             return static_cast<std::uint8_t>((255 * (2 * c + C) + C) / (2 * C));
@@ -287,83 +224,32 @@ void RenderExactView(View view, const WrittenScene& written, Canvas& canvas, Vie
         });
         return;
     }
-    struct ExactSphere {
-        mpq_class cx, cy, cz, c, r2;
-    };
-    std::vector<ExactSphere> spheres;
-    for (const auto& [cx, cy, cz, r] : numbers.spheres)
-        spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r, r * r});
-    const mpq_class Vw_over_Cw = numbers.Vw / Cw, Vh_over_Ch = numbers.Vh / Ch, d(numbers.d);
-    // The filter's signs where they are certain (docs/views.md, "discriminant" and
-    // "regions"); rationals for the rest.
-    const ExactFilter filter(scene, numbers, Cw, Ch);
-    filtered = filtered && filter.Applies();
-    const std::size_t workers = static_cast<std::size_t>(std::max(1, control.threads));
-    std::vector<std::vector<ExactFilter::Signs>> signs(workers);
-    std::vector<std::vector<std::pair<int, int>>> tangents(workers);
+    const int workers = std::max(1, control.threads);
+    const ExactViewDecisions decide(written, Cw, Ch,
+                                    view == View::depth     ? ExactViewKind::depth
+                                    : view == View::regions ? ExactViewKind::regions
+                                                            : ExactViewKind::discriminant,
+                                    filtered, workers);
+    if (view == View::depth) {
+        PaintDepth(
+            scene, canvas, stats, control,
+            [&](int x, int y) {
+                const auto [low, high] = decide.DepthBounds(x, y);
+                return DepthBounds{low, high};
+            },
+            [&](int x, int y) { return decide.Depth(x, y); });
+        return;
+    }
+    std::vector<std::vector<std::pair<int, int>>> tangents(static_cast<std::size_t>(workers));
     ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
-        std::vector<ExactFilter::Signs>& certain = signs[static_cast<std::size_t>(w)];
-        if (filtered)
-            filter.SignsOf(x, y, certain);
-        // The pixel's exact ray, made at the first sign the filter leaves open, and sphere
-        // i's beta and disc on it, made once.
-        std::optional<ExactQuadratic> ray;
-        std::size_t ray_sphere = spheres.size();
-        const auto exact = [&](std::size_t i) -> const ExactQuadratic& {
-            if (!ray) {
-                const mpq_class Dx = x * Vw_over_Cw, Dy = y * Vh_over_Ch;
-                ray = ExactQuadratic{Dx * Dx + Dy * Dy + d * d, 0, 0, Dx, Dy};
-            }
-            if (ray_sphere != i) {
-                const ExactSphere& s = spheres[i];
-                ray->beta = s.cx * ray->Dx + s.cy * ray->Dy + s.cz * d;
-                ray->disc = ray->beta * ray->beta - ray->a * s.c;
-                ray_sphere = i;
-            }
-            return *ray;
-        };
-        bool tangent = false;
-        int chosen = -1; // the discriminant view's sphere: the smallest |beta|, as in T
-        mpq_class chosen_beta;
-        Region smallest = Region::none;
-        for (std::size_t i = 0; i < spheres.size(); ++i) {
-            const ExactSphere& s = spheres[i];
-            const ExactFilter::Signs* f = filtered ? &certain[i] : nullptr;
-            const int sign = f != nullptr && f->disc != 0 ? f->disc : sgn(exact(i).disc);
-            tangent = tangent || sign == 0;
-            if (sign < 0)
-                continue;
-            if (view == View::discriminant) {
-                if (chosen < 0 || abs(exact(i).beta) < chosen_beta) {
-                    chosen = static_cast<int>(i);
-                    chosen_beta = abs(exact(i).beta);
-                }
-                continue;
-            }
-            std::optional<Region> region =
-                f != nullptr ? FilteredRegion(sgn(s.c), *f) : std::nullopt;
-            if (!region) {
-                const ExactQuadratic& q = exact(i);
-                region = SignPlusSqrt(q.beta, -1, q.disc) < 0         ? Region::behind
-                         : SignPlusSqrt(q.beta - q.a, -1, q.disc) < 0 ? Region::before_plane
-                                                                      : Region::in_scene;
-            }
-            smallest = smallest == Region::none ? *region : std::min(smallest, *region);
-        }
         if (view == View::regions) {
-            canvas.PutPixel(x, y, RegionColor(smallest, scene));
+            canvas.PutPixel(x, y, RegionColor(decide.SmallestRoot(w, x, y), scene));
             return;
         }
-        int level = 0; // floor(256 disc / (a r^2)), at most 255, in integers
-        if (chosen >= 0 && !tangent) {
-            const ExactQuadratic& q = exact(static_cast<std::size_t>(chosen));
-            const mpq_class v = 256 * q.disc / (q.a * spheres[static_cast<std::size_t>(chosen)].r2);
-            const mpz_class floor = v.get_num() / v.get_den(); // v > 0: truncation is floor
-            level = floor < 255 ? static_cast<int>(floor.get_si()) : 255;
-        }
-        if (tangent)
+        const DiscriminantFacts f = decide.Discriminant(w, x, y);
+        if (f.tangent)
             tangents[static_cast<std::size_t>(w)].push_back({x, y});
-        canvas.PutPixel(x, y, DiscriminantPixel(tangent, chosen, level));
+        canvas.PutPixel(x, y, DiscriminantPixel(f.tangent, f.chosen, f.level));
     });
     if (view == View::discriminant)
         RingTangents(canvas, tangents);
