@@ -1,7 +1,6 @@
 #include "bench/accuracy/conclusions.h"
 
 #include "chapter02_basic/exact/fast/render_exact_fast.h"
-#include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/program/progress.h"
 #include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/variants/variant.h"

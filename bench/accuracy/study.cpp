@@ -1,7 +1,7 @@
 #include "bench/accuracy/study.h"
 
+#include "chapter02_basic/exact/exact_numbers.h"
 #include "chapter02_basic/exact/fast/render_exact_fast.h"
-#include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/program/progress.h"
 #include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/variants/variant.h"

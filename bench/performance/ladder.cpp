@@ -1,10 +1,10 @@
 #include "bench/performance/ladder.h"
 
 #include "chapter02_basic/canvas_to_viewport.h"
+#include "chapter02_basic/exact/exact_numbers.h"
 #include "chapter02_basic/exact/fast/footprint.h"
 #include "chapter02_basic/exact/fast/lanes.h"
 #include "chapter02_basic/exact/fast/render_exact_fast.h"
-#include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/trace_ray.h"
 #include "chapter02_basic/variants/variant.h"
 

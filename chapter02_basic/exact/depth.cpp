@@ -1,6 +1,7 @@
 #include "chapter02_basic/exact/depth.h"
 
 #include "chapter02_basic/exact/filter_terms.h"
+#include "chapter02_basic/exact/rational.h"
 
 #include <gmpxx.h>
 

@@ -3,7 +3,7 @@
 // keeps, rounded to a long double and then to a double, placed between two doubles (most
 // often one) by long double arithmetic with the filter's bounds.
 
-#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/exact_numbers.h"
 
 #include <optional>
 #include <vector>

@@ -3,7 +3,7 @@
 // in double-double with a proven error bound (docs/exact.md, "The staged decision").
 
 #include "chapter02_basic/exact/double_double.h"
-#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/exact_numbers.h"
 #include "chapter02_basic/exact/stages.h"
 #include "chapter02_basic/scene.h"
 

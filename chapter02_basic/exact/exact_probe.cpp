@@ -1,5 +1,6 @@
 #include "chapter02_basic/exact/exact_probe.h"
 
+#include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/exact/render_exact.h"
 #include "common/canvas.h"

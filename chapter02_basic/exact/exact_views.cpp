@@ -1,6 +1,7 @@
 #include "chapter02_basic/exact/exact_views.h"
 
 #include "chapter02_basic/exact/depth.h"
+#include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/filter.h"
 #include "chapter02_basic/exact/rational.h"
 

@@ -2,7 +2,7 @@
 // The floating-point filter of the exact image: each of TraceRay's decisions
 // in double with a proven error bound, or "undecided" (docs/exact.md, "The filter").
 
-#include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/exact_numbers.h"
 #include "chapter02_basic/exact/stages.h"
 #include "chapter02_basic/scene.h"
 

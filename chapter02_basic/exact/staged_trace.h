@@ -4,8 +4,8 @@
 // rationals for what is still undecided, each stage leaving out what it proved.
 
 #include "chapter02_basic/exact/double_double_stage.h"
+#include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/filter.h"
-#include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/exact/stages.h"
 #include "chapter02_basic/scene.h"
 

@@ -4,6 +4,7 @@
 // decisions in GMP integers, with no filter and no rationals.
 
 #include "chapter02_basic/exact/decimal.h"
+#include "chapter02_basic/exact/exact_numbers.h"
 #include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/exact/render_exact.h"
 #include "chapter02_basic/program/app.h"

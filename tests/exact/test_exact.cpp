@@ -3,6 +3,7 @@
 
 #include "chapter02_basic/exact/double_double.h"
 #include "chapter02_basic/exact/double_double_stage.h"
+#include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/filter.h"
 #include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/exact/render_exact.h"

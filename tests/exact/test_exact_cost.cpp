@@ -4,6 +4,7 @@
 // writes them at build time).
 
 #include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/exact/render_exact.h"
 #include "chapter02_basic/exact/staged_trace.h"

@@ -2,10 +2,10 @@
 // extreme and adversarial scene at several sizes, and on scenes made to defeat the
 // footprints; and the footprints themselves against the pixels each sphere truly covers.
 
+#include "chapter02_basic/exact/exact_numbers.h"
 #include "chapter02_basic/exact/fast/footprint.h"
 #include "chapter02_basic/exact/fast/lanes.h"
 #include "chapter02_basic/exact/fast/render_exact_fast.h"
-#include "chapter02_basic/exact/rational.h"
 
 #include "tests/written_scene.h"
 

@@ -3,6 +3,7 @@
 // (docs/views.md): the same pixels and the same t_near and t_far on every scene.
 
 #include "chapter02_basic/exact/depth.h"
+#include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/filter.h"
 #include "chapter02_basic/exact/rational.h"
 #include "chapter02_basic/variants/views.h"
