@@ -63,27 +63,12 @@ void PriceOfBetterImages(std::ostream& md, const std::vector<SceneResult>& resul
           "run to the next; the tests check this page's pixel counts, not its timings.\n\n";
 }
 
-void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
-    std::map<std::string, Summary> by;
-    for (const Variant& v : AllVariants())
-        by.emplace(Name(v), Summarize(v, results));
-    const Summary& book = by.at("double/book");
-    const Summary& stable = by.at("double/stable");
-    const Summary& exact = by.at("exact");
-    std::uint64_t settled = 0, pixels = 0, most_settled = 0;
-    std::string most_settled_scene;
-    for (const SceneResult& r : results) {
-        settled += r.exact_stats.pixels_settled_exactly;
-        pixels += r.exact_stats.pixels;
-        if (r.exact_stats.pixels_settled_exactly > most_settled) {
-            most_settled = r.exact_stats.pixels_settled_exactly;
-            most_settled_scene = r.scene.name;
-        }
-    }
+namespace {
 
-    md << "## Conclusions\n\nDrawn from the tables above (generated with them). The timings "
-          "are medians on a shared machine: read the ratios, not the milliseconds.\n\n";
+using Summaries = std::map<std::string, Summary>; // by variant name
 
+// Time per frame against double/book, each variant.
+void CostTable(std::ostream& md, const Summaries& by) {
     md << "**What each variant costs.** Time per frame relative to double/book: the geometric "
           "mean over the scenes the variant renders, on Figure 2-10 alone, and the worst "
           "scene.\n\n| variant | mean | Figure 2-10 | worst |\n|---|---:|---:|---:|\n";
@@ -92,7 +77,10 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
         md << "| " << Name(v) << " | " << Times(s.cost) << " | " << Times(s.cost_figure) << " | "
            << Times(s.worst_cost) << " |\n";
     }
+}
 
+// The scenes each variant gets wrong, and those it refuses.
+void WhereEachBreaks(std::ostream& md, const Summaries& by) {
     md << "\n**Where each breaks.** The scenes on which the variant's image differs from the "
           "exact one (pixels wrong at the scene's size) and the scenes it refuses:\n\n";
     for (const Variant& v : AllVariants()) {
@@ -104,8 +92,11 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
             md << "; refuses " << Join(s.refuses);
         md << ".\n";
     }
+}
 
-    md << "\n**Which to use when.**\n\n";
+// Which to use when: the book's own arithmetic.
+void UseBook(std::ostream& md, const Summaries& by) {
+    const Summary& book = by.at("double/book");
     md << "- **double/book**, Listing 2-5 as printed, is the book's own arithmetic and its "
           "image: on Figure 2-10 it "
        << (book.wrong_on.empty() || !Contains(book.wrong_on, "figure_2_10")
@@ -117,6 +108,12 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
     if (book.worst > 0)
         md << ": worst " << Plural(book.worst, "pixel", "pixels") << ", on " << book.worst_scene;
     md << ".\n";
+}
+
+// Which to use when: the stable quadratic, and what its wrong pixels are.
+void UseStable(std::ostream& md, const std::vector<SceneResult>& results, const Summaries& by) {
+    const Summary& book = by.at("double/book");
+    const Summary& stable = by.at("double/stable");
     md << "- **double/stable** costs " << Times(stable.cost) << " of double/book (geometric mean; "
        << Times(stable.cost_figure) << " on Figure 2-10, " << Times(stable.worst_cost)
        << " at worst, on " << stable.worst_cost_scene << ") and is wrong on at most "
@@ -161,6 +158,22 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
                << " are input rounding, where the exact image of its doubles is wrong too";
         md << ".\n";
     }
+}
+
+// Which to use when: the exact image, and what GMP settled.
+void UseExact(std::ostream& md, const std::vector<SceneResult>& results, const Summaries& by) {
+    const Summary& exact = by.at("exact");
+    std::uint64_t settled = 0, pixels = 0, most_settled = 0;
+    std::string most_settled_scene;
+    for (const SceneResult& r : results) {
+        settled += r.exact_stats.pixels_settled_exactly;
+        pixels += r.exact_stats.pixels;
+        if (r.exact_stats.pixels_settled_exactly > most_settled) {
+            most_settled = r.exact_stats.pixels_settled_exactly;
+            most_settled_scene = r.scene.name;
+        }
+    }
+
     const CostComparison c = CompareCosts(results);
     long stable_wrong_where_exact_dearer = 0;
     for (const SceneResult& r : results)
@@ -190,6 +203,10 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
                << (everywhere ? " in all" : " there");
     }
     md << ".\n";
+}
+
+// Which to use when: float.
+void UseFloat(std::ostream& md, const std::vector<SceneResult>& results, const Summaries& by) {
     const Summary& fbook = by.at("float/book");
     const Summary& fstable = by.at("float/stable");
     md << "- **float** costs " << Times(fbook.cost) << " (book) and " << Times(fstable.cost)
@@ -204,6 +221,11 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
               "$c = \\langle \\vec{CO}, \\vec{CO} \\rangle - r^2$ cancels before any root is "
               "taken.";
     md << "\n";
+}
+
+// Which to use when: long double.
+void UseLongDouble(std::ostream& md, const Summaries& by) {
+    const Summary& book = by.at("double/book");
     const Summary& lbook = by.at("long-double/book");
     const Summary& lstable = by.at("long-double/stable");
     md << "- **long double** (x87, 64-bit significand) costs " << Times(lbook.cost)
@@ -215,6 +237,25 @@ void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
     if (!lbook.wrong_on.empty() && lbook.wrong_on.size() < book.wrong_on.size())
         md << ": the extra bits postpone the book formula's breakdown, they do not remove it";
     md << ". long-double/stable is wrong on " << Join(lstable.wrong_on) << ".\n";
+}
+
+} // namespace
+
+void Conclusions(std::ostream& md, const std::vector<SceneResult>& results) {
+    Summaries by;
+    for (const Variant& v : AllVariants())
+        by.emplace(Name(v), Summarize(v, results));
+    md << "## Conclusions\n\nDrawn from the tables above (generated with them). The timings "
+          "are medians on a shared machine: read the ratios, not the milliseconds.\n\n";
+
+    CostTable(md, by);
+    WhereEachBreaks(md, by);
+    md << "\n**Which to use when.**\n\n";
+    UseBook(md, by);
+    UseStable(md, results, by);
+    UseExact(md, results, by);
+    UseFloat(md, results, by);
+    UseLongDouble(md, by);
 }
 
 } // namespace cgfs::accuracy
