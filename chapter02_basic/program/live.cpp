@@ -38,8 +38,10 @@ std::string Fixed(double v, int digits) {
 
 } // namespace
 
-std::string WindowTitle(const Variant& variant, double render_ms) {
-    return "Chapter 2: Basic Raytracing | " + Name(variant) + " | " + Fixed(render_ms, 1) + " ms";
+std::string WindowTitle(const Variant& variant, View view, const std::string& scene_name,
+                        double render_ms) {
+    return "Chapter 2: Basic Raytracing | " + Name(variant) + " | " + Name(view) + " | " +
+           scene_name + " | " + Fixed(render_ms, 1) + " ms";
 }
 
 std::vector<std::string> StripLines(const StripState& s) {

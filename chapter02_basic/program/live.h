@@ -18,9 +18,10 @@ namespace cgfs {
 Variant NextPrecision(const Variant& variant, const Scene& scene);
 Variant NextQuadratic(const Variant& variant);
 
-// "Chapter 2: Basic Raytracing | double/book | 5.4 ms": short, so that no
-// window manager cuts the variant off.
-std::string WindowTitle(const Variant& variant, double render_ms);
+// "Chapter 2: Basic Raytracing | double/book | image | Figure 2-10 | 5.4 ms": the variant
+// first, so that a window manager that cuts the title short keeps it.
+std::string WindowTitle(const Variant& variant, View view, const std::string& scene_name,
+                        double render_ms);
 
 // What the strip shows; each entry is one line before wrapping.
 struct StripState {

@@ -38,16 +38,20 @@ std::string NextScreenshotName() {
     }
 }
 
+// The scene file's name, or the built-in scene's, as the strip and the title show it.
+std::string SceneName(const Options& options) {
+    return options.scene_path
+               ? PrintableName(std::filesystem::path(*options.scene_path).filename().string())
+               : "Figure 2-10";
+}
+
 class WindowLoop {
   public:
     WindowLoop(const WrittenScene& scene, const Options& options)
         : scene_(scene), options_(options), variant_(options.variant), view_(options.view),
-          window_(WindowTitle(variant_, 0), options.Cw, options.Ch),
+          window_(WindowTitle(variant_, view_, SceneName(options), 0), options.Cw, options.Ch),
           canvas_(options.Cw, options.Ch) {
-        strip_.scene_name =
-            options.scene_path
-                ? PrintableName(std::filesystem::path(*options.scene_path).filename().string())
-                : "Figure 2-10";
+        strip_.scene_name = SceneName(options);
         strip_.rays = static_cast<long>(options.Cw) * options.Ch;
         strip_.shown = false;
         if (options.scene_path)
@@ -161,7 +165,7 @@ void WindowLoop::FinishRender() {
     shown_ = true;
     ShowPicture();
     strip_.shown = true;
-    window_.SetTitle(WindowTitle(next_variant_, strip_.render_ms));
+    window_.SetTitle(WindowTitle(next_variant_, next_view_, strip_.scene_name, strip_.render_ms));
     std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_) << " in "
               << strip_.render_ms << " ms" << std::endl;
 }
@@ -224,7 +228,7 @@ void WindowLoop::ShowStrip() {
                       "rendering %s, %s: %.0f%% (V, P, F start another; Q quits)",
                       Name(variant_).c_str(), Name(view_).c_str(), 100 * progress_.load());
         lines.insert(lines.begin() + 1, line);
-        window_.SetTitle(WindowTitle(variant_, 0) + " | rendering " +
+        window_.SetTitle(WindowTitle(variant_, view_, strip_.scene_name, 0) + " | rendering " +
                          std::to_string(int(100 * progress_.load())) + "%");
     }
     window_.SetStatus(lines);

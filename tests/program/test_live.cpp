@@ -35,11 +35,12 @@ TEST_CASE("window keys") {
         const Variant exact{Precision::exact, Quadratic::book};
         CHECK(NextQuadratic(exact) == exact);
     }
-    SUBCASE("the title is short: the chapter, the variant, the time") {
-        CHECK(WindowTitle(Variant{}, 12.34) ==
-              "Chapter 2: Basic Raytracing | double/book | 12.3 ms");
-        CHECK(WindowTitle(Variant{Precision::exact, Quadratic::book}, 0.05) ==
-              "Chapter 2: Basic Raytracing | exact | 0.1 ms");
+    SUBCASE("the title: the chapter, the variant, the view, the scene, the time") {
+        CHECK(WindowTitle(Variant{}, View::image, "Figure 2-10", 12.34) ==
+              "Chapter 2: Basic Raytracing | double/book | image | Figure 2-10 | 12.3 ms");
+        CHECK(WindowTitle(Variant{Precision::exact, Quadratic::book}, View::depth, "wide.scene",
+                          0.05) ==
+              "Chapter 2: Basic Raytracing | exact | depth | wide.scene | 0.1 ms");
     }
 }
 

@@ -49,7 +49,7 @@ title_has() {
 "$bin" >out.txt 2>err.txt &
 pid=$!
 wid=$(find_window)
-title_has "$wid" "Chapter 2: Basic Raytracing | double/book | "
+title_has "$wid" "Chapter 2: Basic Raytracing | double/book | image | Figure 2-10 | "
 eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$WIDTH" = 600 ] && [ "$HEIGHT" = 740 ] || fail "window is ${WIDTH}x${HEIGHT}, not 600x740"
 wait_for_canvas "$wid" 600x600 expected.png
@@ -98,7 +98,8 @@ for view in viewport discriminant depth regions error image; do
     "$bin" --view "$view" -o "view_$view.png" 2>/dev/null
     xdotool key v
     wait_for_canvas "$wid" 600x600 "view_$view.png"
-    echo "V: the canvas shows --view $view"
+    title_has "$wid" "| double/book | $view | Figure 2-10 | "
+    echo "V: the canvas shows --view $view, and the title names it"
     if [ "$view" = viewport ]; then wait_strip_change "$wid" 600x600 strip1.png; fi
 done
 
