@@ -16,6 +16,17 @@ struct RenderControl {
     const std::atomic<bool>* cancel = nullptr;
 
     bool Plain() const { return threads <= 1 && !progress && cancel == nullptr; }
+
+    // The same control for pass `pass` (from 0) of `passes`: its progress maps into that
+    // pass's share of the whole, so that a render of several passes counts up once.
+    RenderControl Pass(int pass, int passes) const {
+        RenderControl part = *this;
+        if (progress)
+            part.progress = [whole = progress, pass, passes](double f) {
+                whole((pass + f) / passes);
+            };
+        return part;
+    }
 };
 
 struct RenderCancelled : std::runtime_error {

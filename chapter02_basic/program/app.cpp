@@ -10,6 +10,7 @@
 #include "common/image_file.h"
 #include "common/printable.h"
 
+#include <cmath>
 #include <iostream>
 #include <new>
 #include <optional>
@@ -60,6 +61,16 @@ bool SameFile(const std::string& a, const std::string& b) {
 
 // Renders into a canvas allocated whole before the render and writes it to `output`,
 // whose temporary exists before the render so that an unwritable folder fails at once.
+// A canvas of another shape than the viewport's stretches every sphere (docs/chapter02.md,
+// "Try it"): said once, before a render, which goes on.
+void WarnOfShape(const Options& options, const Scene& scene, std::ostream& err) {
+    if (AspectsDiffer(options.Cw, options.Ch, scene))
+        err << "chapter02_basic: warning: the " << options.Cw << "x" << options.Ch
+            << " canvas is not the shape of the " << scene.Vw << " x " << scene.Vh
+            << " viewport, so pixels are not square and spheres come out as ellipses; give "
+               "them the same proportions (C_w / C_h = V_w / V_h)\n";
+}
+
 int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream& err) {
     // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
@@ -86,6 +97,11 @@ int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream
 }
 
 } // namespace
+
+bool AspectsDiffer(int Cw, int Ch, const Scene& scene) {
+    const double canvas = static_cast<double>(Cw) / Ch, viewport = scene.Vw / scene.Vh;
+    return !(std::abs(canvas / viewport - 1) <= 0.01);
+}
 
 std::string OutOfMemoryMessage(int Cw, int Ch) {
     return "out of memory for a " + std::to_string(Cw) + "x" + std::to_string(Ch) + " canvas";
@@ -141,8 +157,10 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         return FinishOutput(out, err);
     }
 
-    if (!options.output)
+    if (!options.output) {
+        WarnOfShape(options, scene, err);
         return show_window(written, options);
+    }
     if (options.scene_path && SameFile(*options.scene_path, *options.output)) {
         err << "chapter02_basic: error: -o '" << PrintableName(*options.output)
             << "' is the scene file being read; writing it would destroy the scene\n";
@@ -168,6 +186,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         }
         return 0;
     }
+    WarnOfShape(options, scene, err);
     return RenderToFile(options, written, err);
 }
 

@@ -207,7 +207,9 @@ or, with -o, into an image file.
 
 Options:
   -o, --output FILE   write a .png or .ppm image and exit; no window
-  --size WxH          canvas size in pixels, each side 1..16384 (default 600x600)
+  --size WxH          canvas size in pixels, each side 1..16384 (default 600x600);
+                      give it the viewport's proportions, or spheres come out
+                      as ellipses (a warning says so)
   --precision P       arithmetic of CanvasToViewport through TraceRay: float,
                       double (default), long-double, or exact (the true image
                       of the scene as written, each decimal taken exactly)

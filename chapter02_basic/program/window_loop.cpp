@@ -67,6 +67,9 @@ class WindowLoop {
     void FinishRender();
     void Reload();
     void ShowStrip();
+    // The strip's probe of the pixel under the mouse (or, over the diagram, the clicked one),
+    // for the scene and variant now current.
+    void ProbeStrip();
     // The render, or with G the diagram of the scene and of the last clicked pixel's ray.
     void ShowPicture();
     void Save();
@@ -220,6 +223,14 @@ void WindowLoop::Save() {
     }
 }
 
+void WindowLoop::ProbeStrip() {
+    const std::optional<std::pair<int, int>> probed = diagram_ ? clicked_ : mouse_;
+    if (probed)
+        strip_.probe = StripProbe(ProbeOf(probed->first, probed->second));
+    else
+        strip_.probe = {"move the mouse over the picture to probe a pixel; click prints --probe"};
+}
+
 void WindowLoop::ShowStrip() {
     std::vector<std::string> lines = StripLines(strip_);
     if (rendering_) {
@@ -245,6 +256,7 @@ void WindowLoop::Reload() {
         StopRender();
         scene_ = std::move(next);
         strip_.error.clear();
+        ProbeStrip(); // the strip reads the new scene at once, not at the next mouse move
         StartRender();
     } catch (const SceneError& e) {
         strip_.error = e.what();
@@ -313,19 +325,12 @@ int WindowLoop::Run() {
         if (!diagram_ &&
             (event.kind == WindowEvent::mouse_move || event.kind == WindowEvent::click))
             mouse_ = CanvasPixel(event.Sx, event.Sy);
-        const std::optional<std::pair<int, int>> probed = diagram_ ? clicked_ : mouse_;
-        if (probed) {
-            const ProbeReport report = ProbeOf(probed->first, probed->second);
-            if (event.kind == WindowEvent::click && !diagram_) {
-                clicked_ = mouse_;
-                PrintProbe(std::cout, report);
-                std::cout << std::flush;
-            }
-            strip_.probe = StripProbe(report);
-        } else {
-            strip_.probe = {"move the mouse over the picture to probe a pixel; click prints "
-                            "--probe"};
+        if (event.kind == WindowEvent::click && !diagram_ && mouse_) {
+            clicked_ = mouse_;
+            PrintProbe(std::cout, ProbeOf(mouse_->first, mouse_->second));
+            std::cout << std::flush;
         }
+        ProbeStrip();
         ShowStrip();
         last_strip = std::chrono::steady_clock::now();
     }

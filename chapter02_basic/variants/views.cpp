@@ -99,7 +99,7 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
     };
     const auto min = [](double a, double b) { return std::min(a, b); };
     const auto max = [](double a, double b) { return std::max(a, b); };
-    ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
+    ForEachPixel(Cw, Ch, control.Pass(0, 3), [&](int w, int x, int y) {
         if (const DepthBounds b = bounds(x, y); b.low < inf) {
             DepthBounds &near = nears[static_cast<std::size_t>(w)],
                         &far = fars[static_cast<std::size_t>(w)];
@@ -112,7 +112,7 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
     // Only a pixel whose bounds reach past the other end's can hold t_near (or t_far).
     if (near.low < near.high || far.low < far.high) {
         std::vector<DepthBounds> ends(workers, {inf, -inf}); // (smallest t, largest t)
-        ForEachPixel(Cw, Ch, control, [&](int w, int x, int y) {
+        ForEachPixel(Cw, Ch, control.Pass(1, 3), [&](int w, int x, int y) {
             const DepthBounds b = bounds(x, y);
             if (!(b.low < inf) || (b.low > near.high && b.high < far.low))
                 return;
@@ -122,7 +122,7 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
         });
         t_near = merged(ends, min).low, t_far = merged(ends, max).high;
     }
-    ForEachPixel(Cw, Ch, control, [&](int, int x, int y) {
+    ForEachPixel(Cw, Ch, control.Pass(2, 3), [&](int, int x, int y) {
         const DepthBounds b = bounds(x, y);
         Color grey = scene.background_color;
         if (b.low < inf) {
@@ -258,14 +258,14 @@ void RenderExactView(View view, const WrittenScene& written, Canvas& canvas, Vie
 void RenderErrorView(const Variant& variant, const WrittenScene& scene, Canvas& canvas,
                      ViewStats* stats, const RenderControl& control) {
     Canvas exact(canvas.Cw(), canvas.Ch());
-    RenderExactFast(scene, exact, nullptr, control);
+    RenderExactFast(scene, exact, nullptr, control.Pass(0, 3));
     std::atomic<long> differing{0};
     if (variant.precision == Precision::exact) {
         canvas = exact;
     } else {
-        RenderVariant(variant, scene, canvas, control);
+        RenderVariant(variant, scene, canvas, control.Pass(1, 3));
     }
-    ForEachPixel(canvas.Cw(), canvas.Ch(), control, [&](int, int x, int y) {
+    ForEachPixel(canvas.Cw(), canvas.Ch(), control.Pass(2, 3), [&](int, int x, int y) {
         const int Sx = ScreenX(canvas.Cw(), x), Sy = ScreenY(canvas.Ch(), y);
         const bool wrong = !(canvas.At(Sx, Sy) == exact.At(Sx, Sy));
         differing += wrong;

@@ -288,7 +288,7 @@ TEST_CASE("command line: leading zeros and '--'") {
     CHECK(Slurp(out).rfind("P6\n600 60\n255\n", 0) == 0);
     // After "--" a name that starts with '-' is a scene file.
     WriteFile(dir / "-s.scene", kScene);
-    const Run dashed = RunWith({"--size", "4x4", "-o", out, "--", (dir / "-s.scene").string()});
+    const Run dashed = RunWith({"--size", "8x4", "-o", out, "--", (dir / "-s.scene").string()});
     CHECK(dashed.status == 0);
     CHECK(dashed.err.empty());
 }
@@ -401,12 +401,12 @@ TEST_CASE("command line: a scene file renders as it parses") {
     const fs::path dir = FreshFolder("render");
     const fs::path scene = dir / "two.scene";
     WriteFile(scene, kScene);
-    Canvas expected(64, 48);
+    Canvas expected(64, 32);
     Render(ParseScene(kScene, "two.scene"), expected);
 
     SUBCASE("to a PNG file") {
         const std::string out = (dir / "out.png").string();
-        const Run run = RunWith({scene.string(), "--size", "64x48", "-o", out});
+        const Run run = RunWith({scene.string(), "--size", "64x32", "-o", out});
         CHECK(run.status == 0);
         CHECK(run.err.empty());
         CHECK_FALSE(run.window_shown);
@@ -419,14 +419,14 @@ TEST_CASE("command line: a scene file renders as it parses") {
     }
     SUBCASE("to a PPM file") {
         const std::string out = (dir / "out.ppm").string();
-        CHECK(RunWith({"-o", out, "--size=64x48", scene.string()}).status == 0);
+        CHECK(RunWith({"-o", out, "--size=64x32", scene.string()}).status == 0);
         std::ifstream in(out, std::ios::binary);
         std::ostringstream bytes;
         bytes << in.rdbuf();
         CHECK(bytes.str() == EncodeImage(ImageFormat::ppm, expected));
     }
     SUBCASE("in the window") {
-        const Run run = RunWith({scene.string(), "--size", "64x48"});
+        const Run run = RunWith({scene.string(), "--size", "64x32"});
         CHECK(run.status == 0);
         REQUIRE(run.window_shown);
         CHECK(run.window_canvas->Pixels() == expected.Pixels());
@@ -478,4 +478,24 @@ TEST_CASE("command line: numbers as people type them, and --version") {
     CHECK(out.str() == "chapter02_basic " CGFS_VERSION
                        " (Computer Graphics from Scratch, Chapter 2: Basic Raytracing)\n");
     CHECK(err.str().empty());
+}
+
+TEST_CASE("command line: a canvas not the viewport's shape gets a warning, and renders") {
+    const fs::path dir = FreshFolder("aspect");
+    const std::string out = (dir / "out.png").string();
+    const Run wide = RunWith({"--size", "800x600", "-o", out});
+    CHECK(wide.status == 0);
+    CHECK(wide.err == "chapter02_basic: warning: the 800x600 canvas is not the shape of the 1 x 1 "
+                      "viewport, so pixels are not square and spheres come out as ellipses; give "
+                      "them the same proportions (C_w / C_h = V_w / V_h)\n");
+    CHECK(ReadPNG(out).Cw() == 800);
+    CHECK(RunWith({"--size", "800x600"}).err == wide.err); // the window too
+    // Within 1%: 601 x 600 is the viewport's shape to 0.17%.
+    CHECK(RunWith({"--size", "601x600", "-o", out}).err.empty());
+    CHECK(RunWith({"--size", "800x600", "--probe", "0,0"}).err.empty()); // no picture, no warning
+    CHECK_FALSE(AspectsDiffer(1200, 600, [] {
+        Scene s = Figure2_10Scene();
+        s.Vw = 2;
+        return s;
+    }()));
 }

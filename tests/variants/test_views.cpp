@@ -262,3 +262,23 @@ TEST_CASE("views: error paints exactly the pixels unlike the exact image") {
     CHECK(DifferingPixels(book, exact) > 0);
     CHECK(Faded({255, 0, 10}) == Color{255, 127, 132});
 }
+
+TEST_CASE("views: the progress of a view of several passes counts up once, to the end") {
+    const Scene scene = Figure2_10Scene();
+    for (const View view : {View::depth, View::error})
+        for (const Variant& variant : {kDoubleBook, kExact}) {
+            CAPTURE(Name(view));
+            CAPTURE(Name(variant));
+            std::vector<double> seen;
+            RenderControl control;
+            control.progress = [&](double f) { seen.push_back(f); };
+            Canvas canvas(64, 48);
+            RenderView(view, variant, scene, canvas, nullptr, control);
+            // Each pass reports at least its end; the first pass's is a third of the whole.
+            REQUIRE(seen.size() >= 2);
+            CHECK(std::is_sorted(seen.begin(), seen.end()));
+            CHECK(seen.front() >= 0);
+            CHECK(seen.front() < 0.5);
+            CHECK(seen.back() == 1);
+        }
+}
