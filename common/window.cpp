@@ -177,8 +177,15 @@ WindowEvent Window::WaitEvent(int timeout_ms) {
                 return {WindowEvent::key_press, static_cast<char>(k)};
             break;
         }
-        case SDL_MOUSEMOTION:
-            return {WindowEvent::mouse_move, 0, e.motion.x, e.motion.y};
+        case SDL_MOUSEMOTION: {
+            // Only where the mouse is now: a burst of motions is one event, so that a slow
+            // probe runs once for it, not once for each.
+            int x = e.motion.x, y = e.motion.y;
+            SDL_Event later;
+            while (SDL_PeepEvents(&later, 1, SDL_GETEVENT, SDL_MOUSEMOTION, SDL_MOUSEMOTION) == 1)
+                x = later.motion.x, y = later.motion.y;
+            return {WindowEvent::mouse_move, 0, x, y};
+        }
         case SDL_MOUSEBUTTONDOWN:
             if (e.button.button == SDL_BUTTON_LEFT)
                 return {WindowEvent::click, 0, e.button.x, e.button.y};
