@@ -37,12 +37,17 @@ void ForEachColumn(int Cw, const RenderControl& control,
 
 namespace {
 
+// Set when the process exits (as Xlib makes it when the display goes away) with a render
+// in flight: the pool's threads stop at their next item instead of finishing the render.
+std::atomic<bool> exiting{false};
+
 // Threads kept from one render to the next. A render of a few milliseconds would otherwise
 // wait for a new thread to start and for an idle processor to wake; so after each job the
 // threads spin for a while (yielding to anything else runnable) before they sleep.
 class WorkerPool {
   public:
     ~WorkerPool() {
+        exiting = true;
         {
             const std::lock_guard<std::mutex> lock(mutex_);
             stop_ = true;
@@ -159,7 +164,8 @@ void ForEachIndex(int count, const RenderControl& control,
     std::exception_ptr error;
     std::mutex error_mutex;
     const auto stop = [&] {
-        return failed.load() || (control.cancel != nullptr && control.cancel->load());
+        return failed.load() || exiting.load() ||
+               (control.cancel != nullptr && control.cancel->load());
     };
     // The pool's threads round as this one does (ExactFilter::Applies checks this one's).
     const int rounding = std::fegetround();

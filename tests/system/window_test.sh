@@ -155,6 +155,17 @@ for _ in $(seq 5); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
 kill -0 "$pid" 2>/dev/null && fail "an idle window ignored SIGINT for half a second"
 echo "SIGTERM quits a busy window, SIGINT an idle one, at once"
 
+# The display connection lost mid-render (Xlib then exits): the render stops too.
+"$bin" --size 6000x6000 --precision long-double --quadratic stable >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+sleep 0.5
+xdotool windowkill "$wid"
+for _ in $(seq 10); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$pid" 2>/dev/null && { kill -9 "$pid"; fail "a busy window outlived its display connection by a second"; }
+wait "$pid" || true
+echo "a busy window whose display connection dies exits within a second"
+
 # Closing the window through a window manager (openbox closes on Alt+F4 by
 # sending WM_DELETE_WINDOW) quits too.
 openbox >/dev/null 2>&1 &
