@@ -31,17 +31,25 @@ find_package(glm REQUIRED)
 find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED) # the window's status strip
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb) # stb_image reads PNGs back for the tests
 find_package(PNG REQUIRED) # libpng writes PNGs row by row
 pkg_check_modules(gmpxx REQUIRED IMPORTED_TARGET gmpxx) # exact arithmetic for --precision exact
 
 add_subdirectory(common)
 add_subdirectory(chapter02_basic)
 
+# The tests need doctest (and clang-format, Xvfb, ...): .ci/install-deps installs them, and
+# `.ci/install-deps run` only what building and running the program needs. Without doctest
+# the program still builds; the test workflow then finds no test and fails.
+set(CGFS_BUILD_TESTS OFF)
 if(CGFS_TESTS)
-  find_package(doctest REQUIRED)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(doctest QUIET)
+  if(doctest_FOUND)
+    set(CGFS_BUILD_TESTS ON)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "doctest not found: the tests are not built (.ci/install-deps installs it)")
+  endif()
 endif()
 if(CGFS_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -30,7 +30,7 @@ target_compile_definitions(performance PRIVATE
 # Bad input exits 2 and a folder that cannot be written exits 1, before any measuring
 # (not under ThreadSanitizer, which builds only the threaded tests);
 # a tiny full run writes the page and its error maps.
-if(CGFS_TESTS AND NOT CGFS_TSAN)
+if(CGFS_BUILD_TESTS AND NOT CGFS_TSAN)
   set(study $<TARGET_FILE:accuracy_study>)
   add_test(NAME accuracy_study_bad_option
     COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^accuracy_study: error: unknown option '--bogus'$\"" ${study})

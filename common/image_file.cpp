@@ -3,7 +3,6 @@
 #include "common/printable.h"
 
 #include <png.h>
-#include <stb_image.h>
 
 #include <atomic>
 #include <cerrno>
@@ -18,6 +17,7 @@
 #include <new>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace cgfs {
 
@@ -309,15 +309,30 @@ std::string EncodeImage(ImageFormat format, const Canvas& canvas) {
 }
 
 Canvas ReadPNG(const std::string& path) {
-    int w = 0, h = 0, channels = 0;
-    std::unique_ptr<unsigned char, void (*)(void*)> data(
-        stbi_load(path.c_str(), &w, &h, &channels, 3), stbi_image_free);
-    if (!data)
-        throw ImageFileError(PrintableName(path) + ": " + stbi_failure_reason());
+    // libpng's simplified reader, converting any PNG to 8-bit RGB.
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    const auto failed = [&] {
+        const std::string why = image.message;
+        png_image_free(&image);
+        return ImageFileError(PrintableName(path) + ": " + why);
+    };
+    if (!png_image_begin_read_from_file(&image, path.c_str()))
+        throw failed();
+    image.format = PNG_FORMAT_RGB;
+    if (image.width > 1 << 16 || image.height > 1 << 16) {
+        png_image_free(&image);
+        throw ImageFileError(PrintableName(path) + ": " + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + " is larger than a canvas can be");
+    }
+    const int w = static_cast<int>(image.width), h = static_cast<int>(image.height);
+    std::vector<unsigned char> rgb(PNG_IMAGE_SIZE(image));
+    if (!png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr))
+        throw failed();
     Canvas canvas(w, h);
     for (int Sy = 0; Sy < h; ++Sy)
         for (int Sx = 0; Sx < w; ++Sx) {
-            const unsigned char* p = data.get() + (static_cast<std::size_t>(Sy) * w + Sx) * 3;
+            const unsigned char* p = rgb.data() + (static_cast<std::size_t>(Sy) * w + Sx) * 3;
             canvas.PutPixel(CanvasX(w, Sx), CanvasY(h, Sy), Color{p[0], p[1], p[2]});
         }
     return canvas;

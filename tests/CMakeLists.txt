@@ -34,8 +34,7 @@ add_custom_command(OUTPUT ${test_scenes_dir}/concentric_ulp_10000.scene
 add_custom_target(test_scenes DEPENDS ${test_scenes_dir}/concentric_ulp_10000.scene)
 add_executable(chapter02_tests main.cpp ${test_sources})
 add_dependencies(chapter02_tests test_scenes)
-target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_ladder doctest::doctest PkgConfig::stb
-  PkgConfig::gmpxx)
+target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_ladder doctest::doctest PkgConfig::gmpxx)
 target_compile_definitions(chapter02_tests PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGFS_VERSION="${PROJECT_VERSION}"
   CGFS_TEST_SCENES_DIR="${test_scenes_dir}")

@@ -45,6 +45,15 @@ TEST_CASE("image files") {
         const Canvas back = ReadPNG((dir / "x.png").string());
         CHECK(back.Pixels() == TwoByOne().Pixels());
         CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+        // A file that is no PNG: libpng's reason, after the file's name.
+        std::ofstream(dir / "not.png") << "P6\n1 1\n255\nabc";
+        CHECK_THROWS_AS(ReadPNG((dir / "not.png").string()), ImageFileError);
+        try {
+            ReadPNG((dir / "not.png").string());
+        } catch (const ImageFileError& e) {
+            CHECK(std::string(e.what()).rfind((dir / "not.png").string() + ": ", 0) == 0);
+            CHECK(std::string(e.what()).size() > (dir / "not.png").string().size() + 2);
+        }
     }
     SUBCASE("a missing folder: the path and the system's reason, no file") {
         const fs::path dir = FreshFolder("missing");
