@@ -1,6 +1,6 @@
 #include "chapter02_basic/exact/filter.h"
 
-#include "chapter02_basic/exact/filter_error_bounds.h"
+#include "chapter02_basic/exact/filter_constants.h"
 #include "chapter02_basic/exact/filter_terms.h"
 
 #include <gmpxx.h>

@@ -3,7 +3,7 @@
 // binary floating-point type T rounded to nearest: double for the image's filter, long double
 // for the depth view's (exact/depth.cpp). Sphere and Ray hold T.
 
-#include "chapter02_basic/exact/filter_error_bounds.h"
+#include "chapter02_basic/exact/filter_constants.h"
 
 #include <cmath>
 #include <limits>

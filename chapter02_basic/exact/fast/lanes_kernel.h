@@ -5,7 +5,7 @@
 // compiles for lane by lane.
 
 #include "chapter02_basic/exact/fast/lanes.h"
-#include "chapter02_basic/exact/filter_error_bounds.h"
+#include "chapter02_basic/exact/filter_constants.h"
 
 #include <cmath>
 #include <cstdint>
