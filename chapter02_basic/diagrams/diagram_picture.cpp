@@ -27,13 +27,18 @@ class Painter {
 
     // A segment `width` pixels wide; with dash > 0, dash pixels drawn, dash pixels skipped.
     void Line(double x0, double y0, double x1, double y1, Color c, double width, int dash = 0) {
+        // Far outside the canvas (a giant sphere's scale) only the part near it matters.
+        const double far = 4.0 * (canvas_.Cw() + canvas_.Ch());
+        if (!std::isfinite(x0 + y0 + x1 + y1))
+            return;
+        ClipTo(far, x0, y0, x1, y1);
         const double length = std::hypot(x1 - x0, y1 - y0);
         const int steps = static_cast<int>(std::min(std::ceil(length * 2), 1e5)) + 1;
         const int half = static_cast<int>(std::floor((width - 1) / 2));
         const int extra = width > 1 && static_cast<int>(width) % 2 == 0 ? 1 : 0;
         for (int i = 0; i <= steps; ++i) {
             const double s = static_cast<double>(i) / steps;
-            if (dash > 0 && static_cast<int>(s * length / dash) % 2 == 1)
+            if (dash > 0 && std::fmod(s * length / dash, 2.0) >= 1)
                 continue;
             const int Sx = static_cast<int>(std::floor(x0 + s * (x1 - x0)));
             const int Sy = static_cast<int>(std::floor(y0 + s * (y1 - y0)));
@@ -46,11 +51,15 @@ class Painter {
     // A disc tinted with `fill` at `alpha`, its rim `rim` wide (dashed when asked).
     void Circle(double cx, double cy, double r, Color fill, double alpha, Color edge, double rim,
                 bool dashed) {
+        if (!std::isfinite(cx + cy + r))
+            return;
         const double reach = r + rim;
-        const int x0 = static_cast<int>(std::max(std::floor(cx - reach), 0.0));
-        const int x1 = static_cast<int>(std::min(std::ceil(cx + reach), canvas_.Cw() - 1.0));
-        const int y0 = static_cast<int>(std::max(std::floor(cy - reach), 0.0));
-        const int y1 = static_cast<int>(std::min(std::ceil(cy + reach), canvas_.Ch() - 1.0));
+        // The circle's box on the canvas (empty when it lies off it).
+        const double W = canvas_.Cw(), H = canvas_.Ch();
+        const int x0 = static_cast<int>(std::clamp(std::floor(cx - reach), 0.0, W));
+        const int x1 = static_cast<int>(std::clamp(std::ceil(cx + reach), -1.0, W - 1));
+        const int y0 = static_cast<int>(std::clamp(std::floor(cy - reach), 0.0, H));
+        const int y1 = static_cast<int>(std::clamp(std::ceil(cy + reach), -1.0, H - 1));
         for (int Sy = y0; Sy <= y1; ++Sy)
             for (int Sx = x0; Sx <= x1; ++Sx) {
                 const double dx = Sx + 0.5 - cx, dy = Sy + 0.5 - cy;
@@ -58,7 +67,7 @@ class Painter {
                 if (std::abs(dist - r) <= rim / 2) {
                     // Dashes of about 8 pixels along the rim.
                     const double along = (std::atan2(dy, dx) + std::numbers::pi) * r;
-                    if (!dashed || static_cast<long>(along / 8) % 2 == 0)
+                    if (!dashed || std::fmod(along / 8, 2.0) < 1)
                         Set(Sx, Sy, edge);
                 } else if (dist < r && alpha > 0) {
                     Dot(Sx, Sy, fill, alpha);
@@ -68,6 +77,29 @@ class Painter {
 
   private:
     void Set(int Sx, int Sy, Color c) { Dot(Sx, Sy, c); }
+
+    // Moves the ends of a segment that lie beyond `far` of the origin onto that square's
+    // border along the segment, so that the pixels drawn are the ones near the canvas.
+    static void ClipTo(double far, double& x0, double& y0, double& x1, double& y1) {
+        const auto inside = [far](double x, double y) {
+            return std::abs(x) <= far && std::abs(y) <= far;
+        };
+        // Bisection toward the near end: exact enough for pixels.
+        const auto pull = [&](double& fx, double& fy, double nx, double ny) {
+            if (inside(fx, fy) || !inside(nx, ny)) {
+                fx = std::clamp(fx, -far, far), fy = std::clamp(fy, -far, far);
+                return;
+            }
+            double lo = 0, hi = 1; // fractions from the near end toward the far one
+            for (int i = 0; i < 200; ++i) {
+                const double mid = (lo + hi) / 2;
+                (inside(nx + mid * (fx - nx), ny + mid * (fy - ny)) ? lo : hi) = mid;
+            }
+            fx = nx + lo * (fx - nx), fy = ny + lo * (fy - ny);
+        };
+        pull(x1, y1, x0, y0);
+        pull(x0, y0, x1, y1);
+    }
     Canvas& canvas_;
 };
 

@@ -7,6 +7,7 @@
 
 #include "tests/file_text.h"
 #include "tests/fresh_folder.h"
+#include "tests/written_scene.h"
 
 #include <doctest/doctest.h>
 
@@ -75,4 +76,21 @@ TEST_CASE("diagram picture: -o FILE.png writes it at --size; PPM the same pixels
                 expected);
     CHECK(ReadPNG(png).Pixels() == expected.Pixels());
     CHECK(Slurp(ppm) == EncodeImage(ImageFormat::ppm, expected));
+}
+
+TEST_CASE("diagram picture: every shipped and extreme scene draws, whatever its scale") {
+    // Giant and tiny spheres put shapes far off the canvas: they are clipped, not cast.
+    for (const auto& file : ShippedScenes()) {
+        CAPTURE(file.filename().string());
+        const Scene scene = LoadSceneFile(file.string());
+        for (const DiagramPlane plane : {DiagramPlane::side, DiagramPlane::top}) {
+            Canvas c(64, 48);
+            DrawDiagram(MakeDiagram(scene, 64, 48, plane, std::pair{0, 0}), c);
+            long ink = 0;
+            for (const Color& p : c.Pixels())
+                ink += !(p == kWhite);
+            CHECK(ink > 0);       // something is drawn: at least O and the viewport
+            CHECK(ink < 64 * 48); // and it is not all ink
+        }
+    }
 }
