@@ -14,16 +14,6 @@ namespace cgfs {
 
 namespace {
 
-// docs/precision.md, "Ranges": scale(b*b) >= m^4 / 2^26 must be normal and 32 M^4 <= Omega:
-// 24 M^4 bounds b*b, 4ac and both discriminants, and 32 leaves room for rounding up.
-template <typename T> MagnitudeRange Derived() {
-    const long double lambda = std::numeric_limits<T>::min();
-    const long double omega = std::numeric_limits<T>::max();
-    return {double(std::sqrt(std::sqrt(lambda * 0x1p26L))),
-            double(std::min<long double>(std::sqrt(std::sqrt(omega / 32)),
-                                         std::numeric_limits<double>::max()))};
-}
-
 const MagnitudeRange kEveryFiniteDouble{std::numeric_limits<double>::denorm_min(),
                                         std::numeric_limits<double>::max()};
 
@@ -77,11 +67,11 @@ bool Holds(Precision precision, const std::vector<Value>& values) {
 MagnitudeRange DerivedRange(Precision precision) {
     switch (precision) {
     case Precision::float_:
-        return Derived<float>();
+        return DerivedRange<float>();
     case Precision::double_:
-        return Derived<double>();
+        return DerivedRange<double>();
     case Precision::long_double:
-        return Derived<long double>();
+        return DerivedRange<long double>();
     case Precision::exact:
         break;
     }
@@ -96,7 +86,7 @@ MagnitudeRange StatedRange(Precision precision) {
         return {1e-70, 1e70};
     case Precision::long_double: {
         // x87's 15-bit exponent holds every double; a 64-bit long double is a double.
-        const MagnitudeRange derived = Derived<long double>();
+        const MagnitudeRange derived = DerivedRange<long double>();
         return derived.min <= kEveryFiniteDouble.min && derived.max >= kEveryFiniteDouble.max
                    ? kEveryFiniteDouble
                    : StatedRange(Precision::double_);

@@ -3,6 +3,7 @@
 // through TraceRay, and the formula for the roots (docs/precision.md).
 
 #include "chapter02_basic/arithmetic/intersect_ray_sphere_stable.h"
+#include "chapter02_basic/arithmetic/magnitude_range.h"
 #include "chapter02_basic/exact/written_scene.h"
 #include "chapter02_basic/parallel/render_control.h"
 #include "chapter02_basic/scene.h"
@@ -60,17 +61,8 @@ template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) 
 // Every variant, double/book first, in the accuracy study's order (the window has its own).
 const std::vector<Variant>& AllVariants();
 
-// The magnitudes a precision handles without overflow or harmful underflow in the ray
-// math, for any canvas up to 16384 x 16384 (derived in docs/precision.md): radii, Vw, Vh
-// and d have |v| in [min, max]; a center coordinate is at most max in magnitude, since
-// below min it is too small to matter against the other terms of every sum it enters.
-struct MagnitudeRange {
-    double min, max;
-    bool Holds(double v) const { return v == 0 || (min <= std::abs(v) && std::abs(v) <= max); }
-    bool HoldsCenter(double v) const { return std::abs(v) <= max; }
-};
-
-// The bounds that follow from the type's limits: min^4 / 2^26 and 32 max^4 stay normal.
+// The magnitudes each precision handles (arithmetic/magnitude_range.h): DerivedRange<T> of its
+// type (every finite double for exact, whose rationals neither overflow nor underflow).
 MagnitudeRange DerivedRange(Precision precision);
 // The range each precision promises and CheckRange enforces, inside DerivedRange.
 MagnitudeRange StatedRange(Precision precision);
