@@ -126,9 +126,13 @@ echo "Esc quits with status 0"
 if [ "$memory" = 1 ]; then
     /usr/bin/time -f %M -o rss.txt "$bin" --size 4096x4096 >out.txt 2>err.txt &
     for _ in $(seq 100); do grep -q "^rendered" out.txt && break; sleep 0.1; done
-    wid=$(find_window)
-    xdotool windowfocus --sync "$wid" 2>/dev/null || true
-    xdotool key --window "$wid" q
+    # The window found may still be the one before, going away (BadWindow): find it again.
+    for _ in $(seq 20); do
+        wid=$(find_window)
+        xdotool windowfocus --sync "$wid" 2>/dev/null || true
+        xdotool key --window "$wid" q 2>/dev/null && break
+        sleep 0.2
+    done
     for _ in $(seq 50); do [ -s rss.txt ] && break; sleep 0.1; done
     kb=$(tail -1 rss.txt)
     [ "$kb" -le 156250 ] || fail "the 4096x4096 window peaked at $kb kB"
