@@ -59,8 +59,6 @@ bool SameFile(const std::string& a, const std::string& b) {
            sa.st_ino == sb.st_ino;
 }
 
-// Renders into a canvas allocated whole before the render and writes it to `output`,
-// whose temporary exists before the render so that an unwritable folder fails at once.
 // A canvas of another shape than the viewport's stretches every sphere (docs/chapter02.md,
 // "Try it"): said once, before a render, which goes on.
 void WarnOfShape(const Options& options, const Scene& scene, std::ostream& err) {
@@ -71,6 +69,8 @@ void WarnOfShape(const Options& options, const Scene& scene, std::ostream& err) 
                "them the same proportions (C_w / C_h = V_w / V_h)\n";
 }
 
+// Renders into a canvas allocated whole before the render and writes it to `output`,
+// whose temporary exists before the render so that an unwritable folder fails at once.
 int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream& err) {
     // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
