@@ -49,12 +49,13 @@ struct ExactSphere {
 struct ExactViewDecisions::Impl {
     Impl(const WrittenScene& written, int Cw, int Ch, ExactViewKind kind, bool filtered,
          int workers)
-        : numbers(NumbersOf(written)), exact(numbers, Cw, Ch),
-          filter(written.scene, numbers, Cw, Ch), Vw_over_Cw(numbers.Vw / Cw),
-          Vh_over_Ch(numbers.Vh / Ch), d(numbers.d),
+        : numbers(NumbersOf(written)), filter(written.scene, numbers, Cw, Ch),
+          Vw_over_Cw(numbers.Vw / Cw), Vh_over_Ch(numbers.Vh / Ch), d(numbers.d),
           signs(static_cast<std::size_t>(std::max(1, workers))) {
-        if (kind == ExactViewKind::depth)
+        if (kind == ExactViewKind::depth) { // the rationals' tracer and the root's bounds
+            exact.emplace(numbers, Cw, Ch);
             depth.emplace(numbers, Cw, Ch);
+        }
         this->filtered = filtered && filter.Applies() && (!depth || depth->Applies());
         for (const auto& [cx, cy, cz, r] : numbers.spheres)
             spheres.push_back({cx, cy, cz, cx * cx + cy * cy + cz * cz - r * r, r * r});
@@ -90,7 +91,7 @@ struct ExactViewDecisions::Impl {
     }
 
     ExactNumbers numbers;
-    ExactScene exact;
+    std::optional<ExactScene> exact; // depth only
     ExactFilter filter;
     std::optional<ExactDepth> depth;
     mpq_class Vw_over_Cw, Vh_over_Ch, d;
@@ -150,7 +151,7 @@ RootRegion ExactViewDecisions::SmallestRoot(int worker, int x, int y) const {
 
 double ExactViewDecisions::Depth(int x, int y) const {
     ExactRoot root;
-    if (impl_->exact.Trace(x, y, &root) < 0)
+    if (impl_->exact->Trace(x, y, &root) < 0)
         return std::numeric_limits<double>::infinity();
     return static_cast<double>(RoundToLongDouble(root));
 }

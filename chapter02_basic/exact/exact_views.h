@@ -38,7 +38,8 @@ class ExactViewDecisions {
     DiscriminantFacts Discriminant(int worker, int x, int y) const;
     // The region of the smallest root over every sphere the line meets.
     RootRegion SmallestRoot(int worker, int x, int y) const;
-    // closest_t rounded to a long double, then to a double; inf when nothing is hit.
+    // For ExactViewKind::depth only: closest_t rounded to a long double, then to a double;
+    // inf when nothing is hit.
     double Depth(int x, int y) const;
     // A pair of doubles holding Depth(x, y), from the filter where it names the sphere and
     // its long double bounds settle the root; {t, t} from Depth otherwise.
