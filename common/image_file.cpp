@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <new>
+#include <random>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
@@ -133,15 +134,52 @@ void WriteAll(int fd, const unsigned char* data, std::size_t size, const std::st
     }
 }
 
-// The temporary a signal handler removes: a fixed buffer, no allocation there.
-char g_temporary[PATH_MAX + 1];
-std::atomic<bool> g_has_temporary{false};
+// The temporary a signal handler removes, relative to its folder: a fixed buffer, no
+// allocation there.
+char g_temporary[32];
+std::atomic<int> g_temporary_folder{-1};
 
 std::string FolderOf(const std::string& path) {
     const std::size_t slash = path.rfind('/');
     if (slash == std::string::npos)
         return ".";
     return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string NameOf(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Whether this user may write the existing file `name`: the system's answer, and for root,
+// to whom the system says yes, a write bit set (as rm calls a file without one
+// "write-protected").
+bool MayWrite(int folder, const std::string& name, const struct stat& info) {
+    if (::faccessat(folder, name.c_str(), W_OK, AT_EACCESS) != 0)
+        return false;
+    return ::geteuid() != 0 || (info.st_mode & 0222) != 0;
+}
+
+// A hidden name of the short fixed length g_temporary holds, not yet taken in `folder`.
+int CreateTemporary(int folder, std::string& name) {
+    static std::atomic<unsigned> counter{0};
+    std::random_device seed;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const unsigned long long bits = (static_cast<unsigned long long>(seed()) << 20) ^
+                                        (counter++ * 2654435761u) ^
+                                        static_cast<unsigned long long>(::getpid());
+        char text[7];
+        for (int k = 0; k < 6; ++k)
+            text[k] = "abcdefghijklmnopqrstuvwxyz0123456789"[(bits >> (5 * k)) % 36];
+        text[6] = '\0';
+        name = std::string(".cgfs-") + text;
+        const int fd = ::openat(folder, name.c_str(),
+                                O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+        if (fd >= 0 || errno != EEXIST)
+            return fd;
+    }
+    errno = EEXIST;
+    return -1;
 }
 
 // The file that writing `path` replaces: symlinks followed to their final target,
@@ -192,32 +230,58 @@ std::optional<ImageFormat> ImageFormatOf(const std::string& path) {
     return std::nullopt;
 }
 
-ImageFileWriter::ImageFileWriter(const std::string& path) : path_(PrintableName(path)) {
+ImageFileWriter::ImageFileWriter(const std::string& path, Replace replace)
+    : path_(PrintableName(path)) {
     const std::optional<ImageFormat> format = ImageFormatOf(path);
     if (!format)
         throw ImageFileError(path_ + ": the extension must be .png, .ppm or .svg");
     format_ = *format;
-    target_ = FinalTarget(path, path_);
+    const std::string target = FinalTarget(path, path_);
+    const std::string folder = FolderOf(target);
+    name_ = NameOf(target);
+    const auto folder_error = [&](const char* what, int error) {
+        return ImageFileError(path_ + ": cannot " + what + " the folder '" + PrintableName(folder) +
+                              "': " + Reason(error));
+    };
+    // Opened once: the temporary is made, renamed and removed relative to it.
+#ifdef O_PATH
+    folder_ = ::open(folder.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC); // needs no read right
+#else
+    folder_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+#endif
+    if (folder_ < 0)
+        throw folder_error("open", errno);
     // A new file gets the permissions the umask allows; a replaced one keeps its own.
     const mode_t mask = ::umask(0);
     ::umask(mask);
     mode_t mode = 0666 & ~mask;
     struct stat info {};
-    if (::stat(target_.c_str(), &info) == 0) {
+    const bool replacing = ::fstatat(folder_, name_.c_str(), &info, AT_SYMLINK_NOFOLLOW) == 0;
+    if (replacing) {
+        const auto refuse = [&](const std::string& why) {
+            Discard();
+            return ImageFileError(path_ + ": " + why + "; it is left as it is");
+        };
         if (!S_ISREG(info.st_mode))
-            throw ImageFileError(path_ + ": is " + std::string(KindOf(info.st_mode)) +
-                                 ", not a regular file; it is left as it is");
-        mode = info.st_mode & 07777;
+            throw refuse("is " + std::string(KindOf(info.st_mode)) + ", not a regular file");
+        if (replace == Replace::writable && !MayWrite(folder_, name_, info))
+            throw refuse("the file is write-protected (--force replaces it)");
+        mode = info.st_mode & 0777;
     }
-    // Hidden and short, so that it fits wherever the output's own name fits.
-    temporary_ = FolderOf(target_) + "/.cgfs-XXXXXX";
-    if (temporary_.size() > PATH_MAX)
-        throw ImageFileError(path_ + ": " + Reason(ENAMETOOLONG));
-    fd_ = ::mkostemp(temporary_.data(), O_CLOEXEC);
-    if (fd_ < 0)
-        throw ImageFileError(path_ + ": " + Reason(errno));
+    fd_ = CreateTemporary(folder_, temporary_);
+    if (fd_ < 0) {
+        const int error = errno;
+        temporary_.clear();
+        Discard();
+        throw error == ENAMETOOLONG ? ImageFileError(path_ + ": " + Reason(error))
+                                    : folder_error("create a file in", error);
+    }
     std::memcpy(g_temporary, temporary_.c_str(), temporary_.size() + 1);
-    g_has_temporary = true;
+    g_temporary_folder = folder_;
+    // The owner where the process may set it (root may; others at most their own groups).
+    if (replacing && (info.st_uid != ::geteuid() || info.st_gid != ::getegid()))
+        if (::fchown(fd_, info.st_uid, info.st_gid) != 0)
+            (void)::fchown(fd_, static_cast<uid_t>(-1), info.st_gid);
     if (::fchmod(fd_, mode) != 0) {
         const int error = errno;
         Discard();
@@ -234,10 +298,13 @@ void ImageFileWriter::Discard() noexcept {
         ::close(fd_);
     fd_ = -1;
     if (!temporary_.empty()) {
-        g_has_temporary = false;
-        ::unlink(temporary_.c_str());
+        g_temporary_folder = -1;
+        ::unlinkat(folder_, temporary_.c_str(), 0);
         temporary_.clear();
     }
+    if (folder_ >= 0)
+        ::close(folder_);
+    folder_ = -1;
 }
 
 void ImageFileWriter::WriteText(const std::string& text) {
@@ -277,27 +344,28 @@ void ImageFileWriter::Commit() {
     fd_ = -1;
     if (::close(fd) != 0)
         throw ImageFileError(path_ + ": " + Reason(errno));
-    if (std::rename(temporary_.c_str(), target_.c_str()) != 0)
+    if (::renameat(folder_, temporary_.c_str(), folder_, name_.c_str()) != 0)
         throw ImageFileError(path_ + ": " + Reason(errno));
-    g_has_temporary = false;
+    g_temporary_folder = -1;
     temporary_.clear();
+    Discard();
 }
 
-void WriteImage(const std::string& path, const Canvas& canvas) {
-    ImageFileWriter writer(path);
+void WriteImage(const std::string& path, const Canvas& canvas, Replace replace) {
+    ImageFileWriter writer(path, replace);
     writer.Write(canvas);
     writer.Commit();
 }
 
-void WriteVectorImage(const std::string& path, const std::string& svg) {
-    ImageFileWriter writer(path);
+void WriteVectorImage(const std::string& path, const std::string& svg, Replace replace) {
+    ImageFileWriter writer(path, replace);
     writer.WriteText(svg);
     writer.Commit();
 }
 
 void RemoveTemporaryImageFile() noexcept {
-    if (g_has_temporary)
-        ::unlink(g_temporary);
+    if (const int folder = g_temporary_folder.load(); folder >= 0)
+        ::unlinkat(folder, g_temporary, 0);
 }
 
 std::string EncodeImage(ImageFormat format, const Canvas& canvas) {

@@ -20,15 +20,22 @@ struct ImageFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// An image file on its way to `path`. The constructor checks the destination
-// (a FIFO, device or folder is refused; a symlink is followed to its target) and
-// creates a hidden temporary in the target's folder, so that an unwritable folder
-// fails before any rendering. Write streams the rows and syncs them to disk; Commit
-// renames the temporary over the target, which keeps a replaced file's permissions.
-// Until Commit, the destination is untouched, and the destructor removes the temporary.
+// Whether an existing file that the user may not write is replaced: by default it is
+// refused, as the shell's `>` refuses it; `any` is --force.
+enum class Replace { writable, any };
+
+// An image file on its way to `path`. The constructor checks the destination (a FIFO,
+// device or folder is refused; a symlink is followed to its target; a write-protected file
+// is refused unless `replace` is `any`), opens the target's folder once and creates a hidden
+// temporary in it, so that an unwritable folder fails before any rendering. Write streams the
+// rows and syncs them to disk; Commit renames the temporary over the target within that
+// folder, even if the folder was moved meanwhile. A replaced file's permissions are kept,
+// without setuid, setgid or sticky bits, and its owner where the process may set it; a hard
+// link to the old file keeps the old image. Until Commit, the destination is untouched, and
+// the destructor removes the temporary.
 class ImageFileWriter {
   public:
-    explicit ImageFileWriter(const std::string& path);
+    explicit ImageFileWriter(const std::string& path, Replace replace = Replace::writable);
     ~ImageFileWriter();
     ImageFileWriter(const ImageFileWriter&) = delete;
     ImageFileWriter& operator=(const ImageFileWriter&) = delete;
@@ -40,14 +47,15 @@ class ImageFileWriter {
   private:
     void Discard() noexcept;
 
-    std::string path_, target_, temporary_;
+    std::string path_, name_, temporary_; // temporary_ and name_ within folder_
     ImageFormat format_;
-    int fd_ = -1;
+    int folder_ = -1, fd_ = -1;
 };
 
 // ImageFileWriter's three steps at once.
-void WriteImage(const std::string& path, const Canvas& canvas);
-void WriteVectorImage(const std::string& path, const std::string& svg);
+void WriteImage(const std::string& path, const Canvas& canvas, Replace replace = Replace::writable);
+void WriteVectorImage(const std::string& path, const std::string& svg,
+                      Replace replace = Replace::writable);
 
 // Removes the temporary of the ImageFileWriter in flight, if any; safe to call
 // from a signal handler (it only calls unlink).

@@ -11,6 +11,7 @@
 #include <exception>
 #include <mutex>
 #include <new>
+#include <string>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -61,17 +62,35 @@ class WorkerPool {
     // Held by the caller from before Start until after Wait: one job at a time.
     std::mutex& JobMutex() { return job_mutex_; }
 
-    // Runs job(w) for every w in [from, to) on the pool's threads and returns at once;
-    // Wait() returns when all have returned. Throws std::system_error (or std::bad_alloc)
-    // when a thread cannot start; then no job has begun, and the threads that did start
-    // wait for the next one.
+    // Starts threads until there are `wanted` or one cannot start; returns how many there are.
+    int Grow(int wanted) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        try {
+            while (static_cast<int>(threads_.size()) < wanted) {
+                const int index = static_cast<int>(threads_.size());
+                const std::uint64_t now = generation_.load();
+                threads_.emplace_back([this, index, now] { Loop(index, now); });
+            }
+        } catch (const std::system_error& e) {
+            if (shortfall_.empty())
+                shortfall_ = e.code().message();
+        } catch (const std::bad_alloc&) {
+            if (shortfall_.empty())
+                shortfall_ = "out of memory";
+        }
+        return static_cast<int>(threads_.size());
+    }
+
+    // Why the last thread that could not start did not, or empty.
+    std::string Shortfall() {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        return shortfall_;
+    }
+
+    // Runs job(w) for every w in [from, to) on the pool's threads, which Grow has started,
+    // and returns at once; Wait() returns when all have returned.
     void Start(int from, int to, const std::function<void(int)>& job) {
         std::unique_lock<std::mutex> lock(mutex_);
-        while (static_cast<int>(threads_.size()) < to - from) {
-            const int index = static_cast<int>(threads_.size());
-            const std::uint64_t now = generation_.load();
-            threads_.emplace_back([this, index, now] { Loop(index, now); });
-        }
         job_ = &job;
         from_ = from, to_ = to;
         remaining_ = static_cast<int>(threads_.size());
@@ -132,6 +151,7 @@ class WorkerPool {
     const std::function<void(int)>* job_ = nullptr;
     int from_ = 0, to_ = 0;
     bool stop_ = false;
+    std::string shortfall_;
 };
 
 WorkerPool& Pool() {
@@ -144,10 +164,19 @@ thread_local bool in_pool_work = false;
 
 } // namespace
 
+ThreadsStarted StartThreads(int wanted) {
+    return {std::min(wanted, Pool().Grow(wanted)), Pool().Shortfall()};
+}
+
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task) {
     const int first = 0, end = std::max(0, count);
-    if (((control.threads <= 1 || end <= 1) && !control.progress) || in_pool_work || end == 0) {
+    const bool serial =
+        ((control.threads <= 1 || end <= 1) && !control.progress) || in_pool_work || end == 0;
+    // As many workers as could start; none, and this thread renders alone.
+    const int threads =
+        serial ? 0 : std::min(std::max(1, control.threads), Pool().Grow(control.threads));
+    if (threads == 0) {
         for (int i = first; i < end; ++i) {
             if (control.cancel != nullptr && control.cancel->load())
                 throw RenderCancelled();
@@ -157,7 +186,6 @@ void ForEachIndex(int count, const RenderControl& control,
             control.progress(1.0);
         return;
     }
-    const int threads = std::max(1, control.threads);
     WorkShares shares(end - first, threads);
     std::atomic<int> done{0};
     std::atomic<bool> failed{false};
@@ -192,11 +220,7 @@ void ForEachIndex(int count, const RenderControl& control,
     // yet moved away.)
     {
         const std::lock_guard<std::mutex> one_job(Pool().JobMutex());
-        try {
-            Pool().Start(0, threads, work);
-        } catch (const std::system_error&) {
-            throw std::bad_alloc(); // no thread: out of resources, reported as memory
-        }
+        Pool().Start(0, threads, work);
         // Whatever happens here, the workers stop and are waited for before this frame goes.
         struct Waiting {
             ~Waiting() { Pool().Wait(); }

@@ -7,14 +7,26 @@
 #include "common/canvas.h"
 
 #include <functional>
+#include <string>
 
 namespace cgfs {
+
+// How many of the threads a render asked for exist, and if fewer, the system's reason.
+struct ThreadsStarted {
+    int count;
+    std::string reason;
+};
+
+// Starts the threads that renders of `wanted` threads use, if they are not running yet, and
+// says how many run. A render asking for more than can start runs on those that did (on the
+// calling thread alone when none did); the program calls this first to say so.
+ThreadsStarted StartThreads(int wanted);
 
 // Calls task(worker, i) once for every i in [0, count) on control.threads workers (worker is
 // 0..threads-1), each taking the indices of its own contiguous share in order and then helping
 // the others from the far end of theirs; on this thread alone, as worker 0, when there is one
 // thread or one index, and no progress to report. Reports progress and honors cancel between tasks.
-// An exception in a worker, or a thread that cannot start (as std::bad_alloc), is rethrown here.
+// An exception in a worker is rethrown here.
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task);
 

@@ -3,6 +3,7 @@
 #include "chapter02_basic/diagrams/diagram.h"
 #include "chapter02_basic/diagrams/diagram_picture.h"
 
+#include "chapter02_basic/parallel/render_parallel.h"
 #include "chapter02_basic/program/progress.h"
 #include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/variants/probe.h"
@@ -59,6 +60,24 @@ bool SameFile(const std::string& a, const std::string& b) {
            sa.st_ino == sb.st_ino;
 }
 
+Replace ReplaceOf(const Options& options) {
+    return options.force ? Replace::any : Replace::writable;
+}
+
+// Threads that cannot start (a process limit) are said once; the render goes on, on those
+// that did.
+void WarnOfThreads(const Options& options, std::ostream& err) {
+    if (options.threads <= 1)
+        return;
+    const ThreadsStarted started = StartThreads(options.threads);
+    if (started.count < options.threads)
+        err << "chapter02_basic: warning: " << started.count << " of the " << options.threads
+            << " threads asked for could start (" << started.reason << "); rendering on "
+            << (started.count == 0 ? std::string("this thread alone")
+                                   : std::to_string(started.count) + " threads")
+            << "\n";
+}
+
 // A canvas of another shape than the viewport's stretches every sphere (docs/chapter02.md,
 // "Try it"): said once, before a render, which goes on.
 void WarnOfShape(const Options& options, const Scene& scene, std::ostream& err) {
@@ -74,7 +93,7 @@ void WarnOfShape(const Options& options, const Scene& scene, std::ostream& err) 
 int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream& err) {
     // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
-        ImageFileWriter writer(*options.output);
+        ImageFileWriter writer(*options.output, ReplaceOf(options));
         Canvas canvas(options.Cw, options.Ch);
         ViewStats stats;
         ProgressLine progress(err, &err == &std::cerr && ProgressLine::StderrIsTerminal());
@@ -159,6 +178,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
 
     if (!options.output) {
         WarnOfShape(options, scene, err);
+        WarnOfThreads(options, err);
         return show_window(written, options);
     }
     if (options.scene_path && SameFile(*options.scene_path, *options.output)) {
@@ -171,11 +191,11 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
             const Diagram diagram =
                 MakeDiagram(scene, options.Cw, options.Ch, *options.diagram, options.probe);
             if (ImageFormatOf(*options.output) == ImageFormat::svg) {
-                WriteVectorImage(*options.output, DiagramSvg(diagram));
+                WriteVectorImage(*options.output, DiagramSvg(diagram), ReplaceOf(options));
             } else {
                 Canvas picture(options.Cw, options.Ch);
                 DrawDiagram(diagram, picture);
-                WriteImage(*options.output, picture);
+                WriteImage(*options.output, picture, ReplaceOf(options));
             }
         } catch (const PixelOffCanvas& e) {
             err << "chapter02_basic: error: " << e.what() << "\n";
@@ -187,6 +207,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         return 0;
     }
     WarnOfShape(options, scene, err);
+    WarnOfThreads(options, err);
     return RenderToFile(options, written, err);
 }
 

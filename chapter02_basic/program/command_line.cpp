@@ -125,6 +125,8 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
             options_end = true;
         } else if (arg == "-h" || arg == "--help") {
             options.help = true;
+        } else if (arg == "--force") {
+            options.force = true;
         } else if (arg == "--version") {
             options.version = true;
         } else if (auto v = value("-o", "-o/--output")) {
@@ -189,6 +191,8 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
                          ".png or .ppm");
     if (options.diagram && options.view != View::image)
         throw UsageError("--diagram draws the scene's geometry; it cannot be combined with --view");
+    if (options.force && !options.output)
+        throw UsageError("--force replaces the file of -o; give -o FILE");
     if (options.probe && options.output && !options.diagram)
         throw UsageError("--probe prints text; it cannot be combined with -o");
     if (options.probe && options.view != View::image)
@@ -197,7 +201,7 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
 }
 
 std::string Usage() {
-    return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm] [--size WxH]
+    return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm [--force]] [--size WxH]
                        [--precision P] [--quadratic Q] [--view V]
                        [--threads N] [--probe X,Y] [--diagram side|top]
 
@@ -207,6 +211,7 @@ or, with -o, into an image file.
 
 Options:
   -o, --output FILE   write a .png or .ppm image and exit; no window
+  --force             with -o, replace FILE even if it is write-protected
   --size WxH          canvas size in pixels, each side 1..16384 (default 600x600);
                       give it the viewport's proportions, or spheres come out
                       as ellipses (a warning says so)

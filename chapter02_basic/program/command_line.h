@@ -33,6 +33,7 @@ struct Options {
     int threads = DefaultThreads();           // --threads
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     std::optional<DiagramPlane> diagram;      // --diagram side|top, with -o FILE.svg
+    bool force = false;                       // --force: -o replaces a write-protected file
     bool help = false, version = false;
 };
 

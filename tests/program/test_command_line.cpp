@@ -244,7 +244,8 @@ TEST_CASE("command line: write failures exit 1 with the path and the system's re
         const std::string out = (dir / "no" / "such" / "out.png").string();
         const Run run = RunWith({"--size", "8x8", "-o", out});
         CHECK(run.status == 1);
-        CHECK(run.err == "chapter02_basic: error: " + out + ": No such file or directory\n");
+        CHECK(run.err == "chapter02_basic: error: " + out + ": cannot open the folder '" +
+                             (dir / "no" / "such").string() + "': No such file or directory\n");
         CHECK(Listing(dir).empty());
     }
     SUBCASE("a file used as a folder") {
@@ -252,8 +253,27 @@ TEST_CASE("command line: write failures exit 1 with the path and the system's re
         const std::string out = (dir / "file" / "out.png").string();
         const Run run = RunWith({"--size", "8x8", "-o", out});
         CHECK(run.status == 1);
-        CHECK(run.err == "chapter02_basic: error: " + out + ": Not a directory\n");
+        CHECK(run.err == "chapter02_basic: error: " + out + ": cannot open the folder '" +
+                             (dir / "file").string() + "': Not a directory\n");
         CHECK(Listing(dir) == std::vector<std::string>{"file"});
+    }
+    SUBCASE("a write-protected file: exit 1 and unchanged, as the shell's > does; --force") {
+        const fs::path out = dir / "kept.png";
+        WriteFile(out, "old");
+        fs::permissions(out, fs::perms::owner_read);
+        Run run = RunWith({"--size", "8x8", "-o", out.string()});
+        CHECK(run.status == 1);
+        CHECK(run.err == "chapter02_basic: error: " + out.string() +
+                             ": the file is write-protected (--force replaces it); it is left as "
+                             "it is\n");
+        CHECK(Slurp(out) == "old");
+        run = RunWith({"--size", "8x8", "-o", out.string(), "--force"});
+        CHECK(run.status == 0);
+        CHECK(ReadPNG(out.string()).Cw() == 8);
+        CHECK(Listing(dir) == std::vector<std::string>{"kept.png"});
+        CHECK(RunWith({"--force"}).err ==
+              "chapter02_basic: error: --force replaces the file of -o; give -o FILE (see "
+              "--help)\n");
     }
     SUBCASE("permission denied: sysfs lets no one, root included, create a file") {
         const std::vector<std::string> before = Listing("/sys");
@@ -261,8 +281,10 @@ TEST_CASE("command line: write failures exit 1 with the path and the system's re
         CHECK(run.status == 1);
         // "Read-only file system" where /sys is mounted read-only.
         const bool denied =
-            run.err == "chapter02_basic: error: /sys/out.png: Permission denied\n" ||
-            run.err == "chapter02_basic: error: /sys/out.png: Read-only file system\n";
+            run.err == "chapter02_basic: error: /sys/out.png: cannot create a file in the folder "
+                       "'/sys': Permission denied\n" ||
+            run.err == "chapter02_basic: error: /sys/out.png: cannot create a file in the folder "
+                       "'/sys': Read-only file system\n";
         CHECK_MESSAGE(denied, run.err);
         CHECK(Listing("/sys") == before);
     }

@@ -4,7 +4,8 @@
 # exit 130, 143, 129, leaving an existing output untouched; a file-size limit is
 # a write error; bad output folders and missing displays fail before the render;
 # out of memory is a message, not an abort. Pass --no-memory to skip the
-# address-space limits (sanitizers reserve more address space than any limit).
+# address-space limits (sanitizers reserve more address space than any limit). A
+# process limit on threads is a warning, and the render goes on with fewer.
 set -euo pipefail
 bin=$(realpath "$1")
 memory=1
@@ -83,6 +84,27 @@ for case in "-o missing/out.png" ""; do
     [ "$elapsed" -lt 1500 ] || fail "'$case': reported after $elapsed ms, after the render"
     echo "'${case:-no display}' fails at once ($elapsed ms): $(cat err.txt)"
 done
+
+# A thread limit (RLIMIT_NPROC, which binds users other than root): a warning with the
+# system's reason, and the same image from the threads that could start.
+if [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null; then
+    mkdir -m 777 limited
+    cp "$bin" limited/chapter02_basic
+    "$bin" --size 64x64 -o limited/want.ppm
+    for n in 1 3; do
+        status=0
+        (cd limited && setpriv --reuid=65534 --regid=65534 --clear-groups prlimit --nproc=$n \
+            ./chapter02_basic --threads 8 --size 64x64 -o got$n.ppm 2>err$n.txt) || status=$?
+        [ "$status" = 0 ] || fail "thread limit $n: exit $status: $(cat limited/err$n.txt)"
+        case $n in 1) on="this thread alone" started=0 ;; 3) on="2 threads" started=2 ;; esac
+        grep -qx "chapter02_basic: warning: $started of the 8 threads asked for could start (Resource temporarily unavailable); rendering on $on" limited/err$n.txt ||
+            fail "thread limit $n: $(cat limited/err$n.txt)"
+        cmp -s limited/want.ppm limited/got$n.ppm || fail "thread limit $n: another image"
+    done
+    echo "a thread limit is a warning naming the threads that started; the image is the same"
+else
+    echo "SKIP thread limit: needs root to run as another user (setpriv), whom RLIMIT_NPROC binds"
+fi
 
 if [ "$memory" = 1 ]; then
     # Out of memory: a 16384 x 16384 canvas (805 MB) under a 400 MB address space.
