@@ -47,4 +47,9 @@ if(CGFS_BUILD_TESTS AND NOT CGFS_TSAN)
   add_test(NAME performance_writes_docs
     COMMAND sh -c "d=$(mktemp -d) && \"$0\" --quick --reps 1 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## The images are the same' \"$d/performance.md\" && grep -q '<svg' \"$d/images/perf_pixels.svg\"; s=$?; rm -rf \"$d\"; exit $s" ${performance})
   set_tests_properties(performance_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
+  # Any spread at all is too much under --max-spread 0 (a run of three has one): the page
+  # says the run was disturbed and gives no verdict.
+  add_test(NAME performance_disturbed_run
+    COMMAND sh -c "d=$(mktemp -d) && \"$0\" --quick --reps 3 --max-spread 0 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^\\*\\*This run was disturbed\\*\\*: the runs of one measurement spread by' \"$d/performance.md\" && ! grep -q 'Exact is faster on' \"$d/performance.md\" && grep -q 'No count of where exact is faster' \"$d/performance.md\"; s=$?; rm -rf \"$d\"; exit $s" ${performance})
+  set_tests_properties(performance_disturbed_run PROPERTIES LABELS slow TIMEOUT 300)
 endif()

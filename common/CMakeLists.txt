@@ -1,5 +1,5 @@
 # What every chapter shares: canvas, color, image files (no SDL needed)...
-add_library(cgfs_common STATIC canvas.cpp image_file.cpp printable.cpp wrap.cpp)
+add_library(cgfs_common STATIC canvas.cpp image_file.cpp printable.cpp window_layout.cpp wrap.cpp)
 target_include_directories(cgfs_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgfs_common PRIVATE PNG::PNG)
 

@@ -1,5 +1,6 @@
 #include "common/window.h"
 
+#include "common/window_layout.h"
 #include "common/wrap.h"
 
 #include <SDL.h>
@@ -8,15 +9,25 @@
 #include <algorithm>
 #include <cstring>
 #include <fcntl.h>
+#include <tuple>
 #include <unistd.h>
+#include <vector>
 
 namespace cgfs {
 
 struct Window::Impl {
     SDL_Window* window = nullptr;
     TTF_Font* font = nullptr;
-    int Cw = 0, Ch = 0, width = 0, height = 0, strip = 0;
+    int Cw = 0, Ch = 0;
+    int strip_needed = kStripHeight; // the height the strip's last lines need
     bool sdl_initialized = false, ttf_initialized = false;
+
+    // The layout for the window's size now.
+    WindowLayout Layout() const {
+        int W = 0, H = 0;
+        SDL_GetWindowSize(window, &W, &H);
+        return LayOut(W, H, Cw, Ch, strip_needed);
+    }
 
     ~Impl() {
         if (font)
@@ -81,69 +92,140 @@ Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_uniqu
                           TTF_GetError());
     impl_->Cw = Cw;
     impl_->Ch = Ch;
-    impl_->width = std::max(Cw, kMinWidth);
-    impl_->strip = std::max(0, std::min(kStripHeight, kMaxSide - Ch));
-    impl_->height = Ch + impl_->strip;
+    // Larger than the screen, it opens reduced, title and strip on the screen.
+    SDL_Rect usable{0, 0, 1 << 14, 1 << 14};
+    SDL_GetDisplayUsableBounds(0, &usable);
+    auto [width, height] = OpeningSize(Cw, Ch, kStripHeight, kMinWidth, usable.w, usable.h);
+    if (height < Ch + kStripHeight) // reduced: leave room for a window manager's title bar too
+        std::tie(width, height) = OpeningSize(Cw, Ch, kStripHeight, kMinWidth, usable.w,
+                                              std::max(kStripHeight + 1, usable.h - 40));
     impl_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                     impl_->width, impl_->height, 0);
+                                     width, height, SDL_WINDOW_RESIZABLE);
     SDL_Surface* surface = impl_->window ? SDL_GetWindowSurface(impl_->window) : nullptr;
     if (!surface)
-        throw WindowError("cannot open a " + std::to_string(impl_->width) + "x" +
-                          std::to_string(impl_->height) + " window: " + SDL_GetError() + advice);
+        throw WindowError("cannot open a " + std::to_string(width) + "x" + std::to_string(height) +
+                          " window: " + SDL_GetError() + advice);
+    // Small enough for any screen, large enough for a readable strip.
+    SDL_SetWindowMinimumSize(impl_->window, 320, kStripHeight + 16);
     SDL_FillRect(surface, nullptr, SDL_MapRGB(surface->format, 255, 255, 255));
 }
 
 Window::~Window() = default;
 
+namespace {
+
+Uint32 StripColor(const SDL_Surface* surface) {
+    return SDL_MapRGB(surface->format, 32, 34, 40);
+}
+
+} // namespace
+
 void Window::Show(const Canvas& canvas) {
     SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
     if (!surface)
         return;
-    // The canvas's bytes are RGB rows from the top: converted in one call, no copy kept.
-    const int w = std::min(canvas.Cw(), surface->w), h = std::min(canvas.Ch(), surface->h);
+    const WindowLayout layout =
+        LayOut(surface->w, surface->h, canvas.Cw(), canvas.Ch(), impl_->strip_needed);
+    const Box& c = layout.canvas;
+    const int w = std::min(c.w, surface->w), h = std::min(c.h, surface->h);
     SDL_LockSurface(surface);
-    SDL_ConvertPixels(w, h, SDL_PIXELFORMAT_RGB24, canvas.Pixels().data(), canvas.Cw() * 3,
-                      surface->format->format, surface->pixels, surface->pitch);
+    auto* pixels = static_cast<unsigned char*>(surface->pixels);
+    const unsigned char* rgb = reinterpret_cast<const unsigned char*>(canvas.Pixels().data());
+    if (w == canvas.Cw() && h == canvas.Ch()) {
+        // Factor 1: the canvas's RGB rows converted in one call, no copy kept.
+        SDL_ConvertPixels(w, h, SDL_PIXELFORMAT_RGB24, rgb, canvas.Cw() * 3,
+                          surface->format->format, pixels, surface->pitch);
+    } else if (w > 0 && h > 0) {
+        // Nearest neighbour, window column u showing canvas column floor(u Cw / w), as
+        // CanvasPointAt maps a click back; one row of RGB at a time.
+        std::vector<unsigned char> row(static_cast<std::size_t>(w) * 3);
+        std::vector<int> column(static_cast<std::size_t>(w));
+        for (int u = 0; u < w; ++u)
+            column[static_cast<std::size_t>(u)] =
+                static_cast<int>(static_cast<long long>(u) * canvas.Cw() / c.w);
+        for (int v = 0; v < h; ++v) {
+            const int Sy = static_cast<int>(static_cast<long long>(v) * canvas.Ch() / c.h);
+            const unsigned char* from = rgb + static_cast<std::size_t>(Sy) * canvas.Cw() * 3;
+            for (int u = 0; u < w; ++u)
+                std::memcpy(
+                    &row[static_cast<std::size_t>(u) * 3],
+                    from + static_cast<std::size_t>(column[static_cast<std::size_t>(u)]) * 3, 3);
+            SDL_ConvertPixels(
+                w, 1, SDL_PIXELFORMAT_RGB24, row.data(), w * 3, surface->format->format,
+                pixels + static_cast<std::size_t>(v) * surface->pitch, surface->pitch);
+        }
+    }
     SDL_UnlockSurface(surface);
+    // Right of the canvas, the strip's color, so the canvas's edge shows.
+    if (surface->w > w) {
+        SDL_Rect side{w, 0, surface->w - w, h};
+        SDL_FillRect(surface, &side, StripColor(surface));
+    }
     impl_->Present();
 }
 
-void Window::SetStatus(const std::vector<std::string>& lines) {
+void Window::ClearCanvas() {
     SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
     if (!surface)
         return;
-    SDL_Rect strip{0, impl_->Ch, impl_->width, impl_->strip};
-    SDL_FillRect(surface, &strip, SDL_MapRGB(surface->format, 32, 34, 40));
-    // Right of a narrow canvas, the strip's color too, so the canvas's edge shows.
-    if (impl_->width > impl_->Cw) {
-        SDL_Rect side{impl_->Cw, 0, impl_->width - impl_->Cw, impl_->Ch};
-        SDL_FillRect(surface, &side, SDL_MapRGB(surface->format, 32, 34, 40));
-    }
-    const int margin = 6, line_height = TTF_FontLineSkip(impl_->font);
+    const Box c = impl_->Layout().canvas;
+    SDL_Rect all{0, 0, surface->w, c.h};
+    SDL_FillRect(surface, &all, StripColor(surface));
+    impl_->Present();
+}
+
+bool Window::SetStatus(const std::vector<std::string>& lines) {
+    SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
+    if (!surface)
+        return false;
+    const int margin = 6,
+              line_height = std::max(TTF_FontLineSkip(impl_->font), TTF_FontHeight(impl_->font));
     // The font is monospace: one glyph's advance gives the characters a line holds.
     int advance = 0;
     if (TTF_GlyphMetrics(impl_->font, 'M', nullptr, nullptr, nullptr, nullptr, &advance) != 0 ||
         advance <= 0)
         advance = 8;
     const std::size_t columns =
-        static_cast<std::size_t>(std::max(1, (impl_->width - 2 * margin) / advance));
-    int y = impl_->Ch + margin;
-    for (const std::string& text : lines) {
-        const int room = (impl_->Ch + impl_->strip - y) / line_height;
-        if (room <= 0)
-            break;
-        for (const std::string& line : WrapText(text, columns, static_cast<std::size_t>(room))) {
-            SDL_Surface* rendered =
-                TTF_RenderUTF8_Blended(impl_->font, line.c_str(), SDL_Color{230, 230, 230, 255});
-            if (rendered) {
-                SDL_Rect at{margin, y, rendered->w, rendered->h};
-                SDL_BlitSurface(rendered, nullptr, surface, &at);
-                SDL_FreeSurface(rendered);
-            }
-            y += line_height;
+        static_cast<std::size_t>(std::max(1, (surface->w - 2 * margin) / advance));
+    // Every line, wrapped: the strip grows to hold them all (a text wraps to at most 64).
+    std::vector<std::string> rows;
+    for (const std::string& text : lines)
+        for (std::string& row : WrapText(text, columns, 64))
+            rows.push_back(std::move(row));
+    const WindowLayout before = impl_->Layout();
+    impl_->strip_needed =
+        std::max(kStripHeight, 2 * margin + static_cast<int>(rows.size()) * line_height);
+    if (before.strip.h < impl_->strip_needed) {
+        // Taller, as far as the screen allows, so that the canvas keeps its scale.
+        SDL_Rect usable{0, 0, 1 << 14, 1 << 14};
+        SDL_GetDisplayUsableBounds(0, &usable);
+        const int H = std::min(usable.h, before.canvas.h + impl_->strip_needed);
+        if (H > surface->h) {
+            SDL_SetWindowSize(impl_->window, surface->w, H);
+            surface = SDL_GetWindowSurface(impl_->window);
+            if (!surface)
+                return false;
         }
     }
+    const WindowLayout layout = impl_->Layout();
+    const Box& strip = layout.strip;
+    SDL_Rect area{strip.x, strip.y, strip.w, strip.h};
+    SDL_FillRect(surface, &area, StripColor(surface));
+    int y = strip.y + margin;
+    for (const std::string& row : rows) {
+        if (y + line_height > strip.y + strip.h)
+            break; // only in a window too small for its strip at all
+        SDL_Surface* rendered =
+            TTF_RenderUTF8_Blended(impl_->font, row.c_str(), SDL_Color{230, 230, 230, 255});
+        if (rendered) {
+            SDL_Rect at{margin, y, rendered->w, rendered->h};
+            SDL_BlitSurface(rendered, nullptr, surface, &at);
+            SDL_FreeSurface(rendered);
+        }
+        y += line_height;
+    }
     impl_->Present();
+    return !(layout.canvas == before.canvas);
 }
 
 void Window::Present() {
@@ -152,6 +234,11 @@ void Window::Present() {
 
 void Window::SetTitle(const std::string& title) {
     SDL_SetWindowTitle(impl_->window, title.c_str());
+}
+
+WindowEvent Window::MouseEvent(WindowEvent::Kind kind, int wx, int wy) const {
+    const auto point = CanvasPointAt(impl_->Layout(), impl_->Cw, impl_->Ch, wx, wy);
+    return {kind, 0, point ? point->first : -1, point ? point->second : -1};
 }
 
 WindowEvent Window::WaitEvent(int timeout_ms) {
@@ -184,15 +271,16 @@ WindowEvent Window::WaitEvent(int timeout_ms) {
             SDL_Event later;
             while (SDL_PeepEvents(&later, 1, SDL_GETEVENT, SDL_MOUSEMOTION, SDL_MOUSEMOTION) == 1)
                 x = later.motion.x, y = later.motion.y;
-            return {WindowEvent::mouse_move, 0, x, y};
+            return MouseEvent(WindowEvent::mouse_move, x, y);
         }
         case SDL_MOUSEBUTTONDOWN:
             if (e.button.button == SDL_BUTTON_LEFT)
-                return {WindowEvent::click, 0, e.button.x, e.button.y};
+                return MouseEvent(WindowEvent::click, e.button.x, e.button.y);
             break;
         case SDL_WINDOWEVENT:
-            if (e.window.event == SDL_WINDOWEVENT_EXPOSED ||
-                e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED)
+            if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED)
+                return {WindowEvent::resize};
+            if (e.window.event == SDL_WINDOWEVENT_EXPOSED)
                 return {WindowEvent::redraw};
             break;
         default:

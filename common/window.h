@@ -1,6 +1,8 @@
 #pragma once
-// An SDL2 window that shows a canvas at its top-left, exactly Cw x Ch pixels,
-// and a status strip of text lines below it (SDL2_ttf, a DejaVu font).
+// An SDL2 window that shows a canvas at its top-left and a status strip of text lines
+// below it (SDL2_ttf, a DejaVu font). The window can be resized: the canvas keeps its
+// Cw x Ch and is shown scaled (common/window_layout.h), and the strip always gets the
+// height its lines need.
 
 #include "common/canvas.h"
 
@@ -13,32 +15,37 @@ namespace cgfs {
 
 // What the chapter's program needs to hear from the window.
 struct WindowEvent {
-    enum Kind { quit, key_press, mouse_move, click, redraw, timeout } kind = redraw;
-    char key = 0;       // lowercase letter or digit, for kind == key_press
-    int Sx = 0, Sy = 0; // screen pixel under the mouse, for mouse_move and click
+    // redraw: shown again as it was (an expose); resize: the window's size changed.
+    enum Kind { quit, key_press, mouse_move, click, redraw, resize, timeout } kind = redraw;
+    char key = 0; // lowercase letter or digit, for kind == key_press
+    // The canvas's screen pixel under the mouse at any scale, for mouse_move and click;
+    // -1, -1 off the canvas.
+    int Sx = 0, Sy = 0;
 };
 
 class Window {
   public:
-    // The strip's fixed height: a 600 x 600 canvas and its strip fit a 1024 x 768 screen.
+    // The strip's least height: a 600 x 600 canvas and its strip fit a 1024 x 768 screen.
     static constexpr int kStripHeight = 140;
     // A canvas narrower than this widens the window, so that the strip stays readable.
     static constexpr int kMinWidth = 600;
-    // SDL's largest window side: a canvas taller than kMaxSide - kStripHeight gets what is
-    // left for its strip, none at kMaxSide.
-    static constexpr int kMaxSide = 16384;
 
-    // Throws WindowError when there is no usable display or font.
+    // Opens at the canvas's size plus the strip, reduced to fit the screen. Throws
+    // WindowError when there is no usable display or font.
     Window(const std::string& title, int Cw, int Ch);
     ~Window();
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
 
-    // Copies the canvas into the window's top-left corner and presents it.
+    // Draws the canvas, scaled to the window's layout, and presents it.
     void Show(const Canvas& canvas);
-    // Replaces the strip's text: each line is wrapped at spaces to the window's
-    // width; lines beyond the strip's height are dropped from the end.
-    void SetStatus(const std::vector<std::string>& lines);
+    // Clears the canvas's place (a resize while no picture can be drawn).
+    void ClearCanvas();
+    // Replaces the strip's text: each line is wrapped at spaces to the window's width. When
+    // the lines need more height than the strip has, the window grows (as far as the screen
+    // allows) and otherwise the canvas is shown smaller; returns true when the canvas's place
+    // changed, so that the caller shows it again.
+    bool SetStatus(const std::vector<std::string>& lines);
     void SetTitle(const std::string& title);
     // Presents what the window already holds (after an expose), without a canvas.
     void Present();
@@ -46,6 +53,8 @@ class Window {
     WindowEvent WaitEvent(int timeout_ms);
 
   private:
+    WindowEvent MouseEvent(WindowEvent::Kind kind, int wx, int wy) const;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -9,6 +9,24 @@ bool Continues(char c) {
     return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
 }
 
+// The start of the character after the one at `i`, at most `end`.
+std::size_t NextCharacter(const std::string& text, std::size_t i, std::size_t end) {
+    ++i;
+    while (i < end && Continues(text[i]))
+        ++i;
+    return i;
+}
+
+// The start of the character before `i`, at least `begin`.
+std::size_t PreviousCharacter(const std::string& text, std::size_t begin, std::size_t i) {
+    while (i > begin) {
+        --i;
+        if (!Continues(text[i]))
+            break;
+    }
+    return i;
+}
+
 } // namespace
 
 std::vector<std::string> WrapText(const std::string& text, std::size_t columns,
@@ -38,16 +56,27 @@ std::vector<std::string> WrapText(const std::string& text, std::size_t columns,
             line += ' ';
             ++line_chars;
         }
-        // A word longer than a line goes on in pieces of a whole line each.
-        for (std::size_t i = at; i < end;) {
-            std::size_t next = i + 1;
-            while (next < end && Continues(text[next]))
-                ++next;
-            if (line_chars == columns && flush())
+        if (chars <= columns) {
+            line.append(text, at, end - at);
+            line_chars += chars;
+        } else {
+            // A word longer than a line: its first and last characters around "...", a line
+            // in all (the end, where a path's file name and a place's line:column are, gets
+            // the larger half).
+            if (line_chars > 0 && flush())
                 return lines;
-            line.append(text, i, next - i);
-            ++line_chars;
-            i = next;
+            const std::size_t kept = columns > 3 ? columns - 3 : columns, head = kept / 2;
+            std::size_t cut = at;
+            for (std::size_t n = 0; n < head; ++n)
+                cut = NextCharacter(text, cut, end);
+            std::size_t tail = end;
+            for (std::size_t n = 0; n < kept - head; ++n)
+                tail = PreviousCharacter(text, at, tail);
+            line.append(text, at, cut - at);
+            if (columns > 3)
+                line += "...";
+            line.append(text, tail, end - tail);
+            line_chars = columns;
         }
         at = end + 1;
     }

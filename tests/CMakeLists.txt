@@ -14,7 +14,7 @@ set(test_sources
   diagrams/test_diagram.cpp diagrams/test_diagram_picture.cpp
   program/test_command_line.cpp program/test_file_watch.cpp program/test_live.cpp
   program/test_scene_file.cpp
-  common/test_image_file.cpp common/test_wrap.cpp
+  common/test_image_file.cpp common/test_window_layout.cpp common/test_wrap.cpp
   docs/test_accuracy_doc.cpp docs/test_docs_map.cpp docs/test_docs_pictures.cpp
   docs/test_docs_text.cpp docs/test_performance_doc.cpp)
 if(CGFS_TSAN)

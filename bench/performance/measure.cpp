@@ -278,6 +278,7 @@ void Measure(Results& r, const Options& options, ProgressLine& progress) {
     run.WholeRuns();
     run.Growth();
     run.Splits();
+    r.spread = WorstSpread();
 }
 
 } // namespace cgfs::performance

@@ -53,6 +53,8 @@ struct Results {
         double render, encode, write, fsync, whole;
     };
     std::vector<Split> splits;
+    // The largest spread of one measurement's runs (WorstSpread), 1 when they agree.
+    double spread = 1;
 };
 
 // Every measurement of the page, the progress line following.

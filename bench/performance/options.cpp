@@ -15,6 +15,7 @@ namespace {
 
 const char* kUsage =
     R"(Usage: performance [--write-docs DIR] [--reps N] [--quick] [--program PATH]
+                   [--max-spread PCT]
 
 Measures the ladder from Listing 2-2 in double to the fastest exact image, the
 cost as canvas, spheres and threads grow, and whole -o runs of the program, and
@@ -24,6 +25,9 @@ prints the page; with --write-docs, writes DIR/performance.md and its plots.
   --reps N           odd number of timed runs of each measurement (default 5)
   --quick            small sizes only, to check the tool (numbers meaningless)
   --program PATH     the chapter's program for whole runs (default: this build's)
+  --max-spread PCT   a run whose runs of one measurement spread by more than PCT
+                     percent (upper quartile over lower; default 25) was disturbed:
+                     the page says so and gives no verdicts
 )";
 
 } // namespace
@@ -45,6 +49,8 @@ Options ParseOptions(int argc, char** argv) {
             options.quick = true;
         else if (arg == "--program")
             options.program = value();
+        else if (arg == "--max-spread")
+            options.max_spread = ParseInt(arg, value(), 0, 1000) / 100.0;
         else if (arg == "-h" || arg == "--help") {
             std::cout << kUsage;
             std::exit(0);

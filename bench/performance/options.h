@@ -13,6 +13,9 @@ struct Options {
     std::optional<std::string> docs;
     int reps = 5;
     bool quick = false;
+    // A run whose measurements spread more than this (0.25: an upper quartile 25% over the
+    // lower) was disturbed: the page says so and withholds its verdicts.
+    double max_spread = 0.25;
     std::string program = CGFS_PROGRAM;
 };
 

@@ -50,7 +50,9 @@ void LadderTable(std::ostream& md, const std::vector<LadderRow>& rows, int hardw
 }
 
 // A line under a ladder whose two-thread exact step is no faster than one thread.
-void ThreadsNote(std::ostream& md, const std::vector<LadderRow>& rows) {
+void ThreadsNote(std::ostream& md, const std::vector<LadderRow>& rows, bool disturbed) {
+    if (disturbed)
+        return; // no verdict from a disturbed run
     const double one = MsOf(rows, "exact: widest lanes"), two = MsOf(rows, "exact: 2 threads");
     if (two >= one)
         md << "\nHere the exact image on two threads took " << Ms(two) << " ms against " << Ms(one)
@@ -80,7 +82,7 @@ std::string SeriesTable(const std::vector<Series>& series, const std::string& x_
 }
 
 // The two ladders, one table each.
-void Ladders(const Results& r, std::ostream& md) {
+void Ladders(const Results& r, std::ostream& md, bool disturbed) {
     md << "## The ladder, Figure 2-10 at " << r.ladder_size << " x " << r.ladder_size
        << "\n\nIn-process, the render alone. Each step's speed-up is against the step it "
           "builds on, named beside it, and against double/book on one thread; a two-thread "
@@ -92,7 +94,7 @@ void Ladders(const Results& r, std::ostream& md) {
           "from the "
           "price of the algorithm (\"The main ratios\").\n\n";
     LadderTable(md, r.ladder_figure, r.machine.logical_cpus);
-    ThreadsNote(md, r.ladder_figure);
+    ThreadsNote(md, r.ladder_figure, disturbed);
     md << "\n## The ladder, 2,000 spheres at " << r.spheres_ladder_size << " x "
        << r.spheres_ladder_size << "\n\n"
        << "[`bench/scenes/random_2000.scene`](../bench/scenes/random_2000.scene): 2,000 random "
@@ -100,7 +102,7 @@ void Ladders(const Results& r, std::ostream& md) {
           "40 to 90 away in z, overlaps allowed, every number with 17 significant digits. "
           "Here the listing tests 2,000 spheres per pixel, and the footprints leave a few.\n\n";
     LadderTable(md, r.ladder_spheres, r.machine.logical_cpus);
-    ThreadsNote(md, r.ladder_spheres);
+    ThreadsNote(md, r.ladder_spheres, disturbed);
 }
 
 // The ratios the README and the other pages quote.
@@ -151,7 +153,7 @@ void MainRatios(const Results& r, std::ostream& md) {
 }
 
 // Exact against double/book on every extreme scene.
-void ExactAgainstBook(const Results& r, std::ostream& md) {
+void ExactAgainstBook(const Results& r, std::ostream& md, bool disturbed) {
     md << "## Exact against double/book\n\n"
        << "One thread each, in-process. At " << r.threads_size << " x " << r.threads_size
        << " on Figure 2-10: double/book " << Ms(r.book_1) << " ms, exact " << Ms(r.exact_1)
@@ -164,7 +166,10 @@ void ExactAgainstBook(const Results& r, std::ostream& md) {
            << Ratio(exact / book) << " |\n";
         faster += exact < book;
     }
-    md << "\nExact is faster on " << faster << " of " << r.extremes.size() << ".\n\n";
+    if (disturbed)
+        md << "\nNo count of where exact is faster: this run was disturbed (above).\n\n";
+    else
+        md << "\nExact is faster on " << faster << " of " << r.extremes.size() << ".\n\n";
 }
 
 // The exact views against double/book's.
@@ -269,11 +274,22 @@ std::string Markdown(const Results& r, const Options& options) {
        << r.machine.compiler << " with `" << r.machine.flags
        << "`. The filter's widest vectors here: " << r.lanes
        << " lanes. The machine is shared, so single numbers can be off by a tenth or more; "
-          "ratios from one run are steadier.\n\n";
+          "ratios from one run are steadier. ";
+    const bool disturbed = r.spread - 1 > options.max_spread;
+    const std::string spread = Fixed(100 * (r.spread - 1), 0) + "%";
+    if (disturbed)
+        md << "\n\n**This run was disturbed**: the runs of one measurement spread by " << spread
+           << " (their upper quartile over their lower), more than the "
+           << Fixed(100 * options.max_spread, 0)
+           << "% this page allows, so the machine was busy with other work. Its numbers are "
+              "printed, but its verdicts are not; regenerate it on a quiet machine.\n\n";
+    else
+        md << "The runs of each measurement spread by at most " << spread
+           << " (upper quartile over lower).\n\n";
 
-    Ladders(r, md);
+    Ladders(r, md, disturbed);
     MainRatios(r, md);
-    ExactAgainstBook(r, md);
+    ExactAgainstBook(r, md, disturbed);
     ExactViews(r, md);
     Growth(r, md);
     WritePath(r, md);

@@ -67,6 +67,12 @@ Written NonOverlapping(int n) {
     return s;
 }
 
+namespace {
+
+double worst_spread = 1;
+
+} // namespace
+
 double Since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -86,8 +92,16 @@ std::vector<double> Medians(const std::vector<std::function<void()>>& contenders
     for (std::vector<double>& m : ms) {
         std::sort(m.begin(), m.end());
         medians.push_back(m[m.size() / 2]);
+        const std::size_t quarter = (m.size() - 1) / 4;
+        const double low = m[quarter], high = m[m.size() - 1 - quarter];
+        if (low > 0)
+            worst_spread = std::max(worst_spread, high / low);
     }
     return medians;
+}
+
+double WorstSpread() {
+    return worst_spread;
 }
 
 // The program run whole with these arguments, its output thrown away; the wall time in ms.

@@ -30,8 +30,13 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point start); // ms
 
 // Each contender once per round after one warm-up round, so that the machine's other load
-// falls on all of them alike; the median of each, in ms.
+// falls on all of them alike; the median of each, in ms. Each contender's spread (its upper
+// quartile over its lower) is kept for WorstSpread.
 std::vector<double> Medians(const std::vector<std::function<void()>>& contenders, int reps);
+
+// The largest spread of any contender's runs since the process began (1 when none spread):
+// how much the machine's other load disturbed this run.
+double WorstSpread();
 
 // The program run whole with these arguments, its output thrown away; the wall time in ms.
 double WholeRun(const std::string& program, const std::vector<std::string>& args);

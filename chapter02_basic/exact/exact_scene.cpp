@@ -68,6 +68,18 @@ int ExactScene::Trace(int x, int y, ExactRoot* nearest) const {
     return chosen;
 }
 
+bool ExactScene::RootOf(int x, int y, int sphere, ExactRoot* root) const {
+    const Pixel p = PixelOf(x, y);
+    int chosen = -1;
+    ExactRoot best;
+    Consider(static_cast<std::size_t>(sphere), p, &chosen, &best);
+    if (chosen < 0)
+        return false;
+    best.a = p.a;
+    *root = std::move(best);
+    return true;
+}
+
 int ExactScene::Trace(int x, int y, const std::vector<Contender>& among) const {
     const Pixel p = PixelOf(x, y);
     int chosen = -1;

@@ -26,6 +26,10 @@ class ExactScene {
     // and (when one is chosen) its nearest root with t >= t_min = 1.
     int Trace(int x, int y, ExactRoot* nearest = nullptr) const;
 
+    // Sphere `sphere`'s nearest root with t >= t_min = 1 for pixel (x, y), as Trace finds it
+    // when that sphere is chosen; false when the sphere offers none.
+    bool RootOf(int x, int y, int sphere, ExactRoot* root) const;
+
     // The same among the contenders' spheres only (in scene order), the others left out:
     // the later stages' choice, once the earlier ones proved the others cannot be chosen.
     int Trace(int x, int y, const std::vector<Contender>& among) const;

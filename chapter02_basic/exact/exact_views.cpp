@@ -4,12 +4,14 @@
 #include "chapter02_basic/exact/exact_scene.h"
 #include "chapter02_basic/exact/filter.h"
 #include "chapter02_basic/exact/rational.h"
+#include "chapter02_basic/exact/staged_trace.h"
 
 #include <gmpxx.h>
 
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace cgfs {
@@ -49,12 +51,17 @@ struct ExactSphere {
 struct ExactViewDecisions::Impl {
     Impl(const WrittenScene& written, int Cw, int Ch, ExactViewKind kind, bool filtered,
          int workers)
-        : numbers(NumbersOf(written)), filter(written.scene, numbers, Cw, Ch),
+        // Repeated spheres left out, as the image leaves them: they never win a strict <.
+        : numbers(NumbersWithoutRepeats(written, kept, &original)), filter(kept, numbers, Cw, Ch),
           Vw_over_Cw(numbers.Vw / Cw), Vh_over_Ch(numbers.Vh / Ch), d(numbers.d),
           signs(static_cast<std::size_t>(std::max(1, workers))) {
         if (kind == ExactViewKind::depth) { // the rationals' tracer and the root's bounds
             exact.emplace(numbers, Cw, Ch);
             depth.emplace(numbers, Cw, Ch);
+            tracers.reserve(static_cast<std::size_t>(std::max(1, workers)));
+            if (filtered)
+                for (int w = 0; w < std::max(1, workers); ++w)
+                    tracers.emplace_back(kept, numbers, Cw, Ch);
         }
         this->filtered = filtered && filter.Applies() && (!depth || depth->Applies());
         for (const auto& [cx, cy, cz, r] : numbers.spheres)
@@ -90,10 +97,13 @@ struct ExactViewDecisions::Impl {
         }
     }
 
+    Scene kept;                // the scene's doubles without repeated spheres
+    std::vector<int> original; // kept sphere i is sphere original[i] as written
     ExactNumbers numbers;
     std::optional<ExactScene> exact; // depth only
     ExactFilter filter;
     std::optional<ExactDepth> depth;
+    mutable std::vector<ExactStagedTracer> tracers; // depth, filtered: each worker's own
     mpq_class Vw_over_Cw, Vh_over_Ch, d;
     std::vector<ExactSphere> spheres;
     bool filtered = false;
@@ -127,6 +137,8 @@ DiscriminantFacts ExactViewDecisions::Discriminant(int worker, int x, int y) con
         const mpz_class floor = v.get_num() / v.get_den();
         facts.level = floor < 255 ? static_cast<int>(floor.get_si()) : 255;
     }
+    if (facts.chosen >= 0)
+        facts.chosen = impl_->original[static_cast<std::size_t>(facts.chosen)];
     return facts;
 }
 
@@ -149,14 +161,31 @@ RootRegion ExactViewDecisions::SmallestRoot(int worker, int x, int y) const {
     return smallest;
 }
 
-double ExactViewDecisions::Depth(int x, int y) const {
+namespace {
+
+// closest_t of a sphere known to be TraceRay's, rounded to a long double, then to a double.
+double RoundedRoot(const ExactScene& exact, int x, int y, int sphere) {
     ExactRoot root;
-    if (impl_->exact->Trace(x, y, &root) < 0)
-        return std::numeric_limits<double>::infinity();
+    if (!exact.RootOf(x, y, sphere, &root))
+        throw std::logic_error("the chosen sphere offers no root");
     return static_cast<double>(RoundToLongDouble(root));
 }
 
-std::pair<double, double> ExactViewDecisions::DepthBounds(int x, int y) const {
+} // namespace
+
+double ExactViewDecisions::Depth(int worker, int x, int y) const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (!impl_->tracers.empty()) {
+        const int sphere = impl_->tracers[static_cast<std::size_t>(worker)].Trace(x, y);
+        return sphere < 0 ? inf : RoundedRoot(*impl_->exact, x, y, sphere);
+    }
+    ExactRoot root;
+    if (impl_->exact->Trace(x, y, &root) < 0)
+        return inf;
+    return static_cast<double>(RoundToLongDouble(root));
+}
+
+std::pair<double, double> ExactViewDecisions::DepthBounds(int worker, int x, int y) const {
     // The filter's sphere and the long double root where they are certain.
     if (impl_->filtered && impl_->depth) {
         int side = 0;
@@ -164,12 +193,15 @@ std::pair<double, double> ExactViewDecisions::DepthBounds(int x, int y) const {
         if (sphere == -1)
             return {std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
-        if (sphere >= 0)
+        if (sphere >= 0) {
             if (const std::optional<DepthInterval<double>> b =
                     impl_->depth->Depth(x, y, sphere, side))
                 return {b->low, b->high};
+            const double t = RoundedRoot(*impl_->exact, x, y, sphere);
+            return {t, t};
+        }
     }
-    const double t = Depth(x, y);
+    const double t = Depth(worker, x, y);
     return {t, t};
 }
 

@@ -39,11 +39,12 @@ class ExactViewDecisions {
     // The region of the smallest root over every sphere the line meets.
     RootRegion SmallestRoot(int worker, int x, int y) const;
     // For ExactViewKind::depth only: closest_t rounded to a long double, then to a double;
-    // inf when nothing is hit.
-    double Depth(int x, int y) const;
+    // inf when nothing is hit. The image's staged decision names the sphere; only its root
+    // is made in rationals.
+    double Depth(int worker, int x, int y) const;
     // A pair of doubles holding Depth(x, y), from the filter where it names the sphere and
     // its long double bounds settle the root; {t, t} from Depth otherwise.
-    std::pair<double, double> DepthBounds(int x, int y) const;
+    std::pair<double, double> DepthBounds(int worker, int x, int y) const;
 
   private:
     struct Impl;

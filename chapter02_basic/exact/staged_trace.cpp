@@ -35,15 +35,20 @@ int ExactStagedTracer::Settle(int x, int y) {
     return exact_.Trace(x, y, contenders_);
 }
 
-ExactNumbers NumbersWithoutRepeats(const WrittenScene& written, Scene& scene) {
+ExactNumbers NumbersWithoutRepeats(const WrittenScene& written, Scene& scene,
+                                   std::vector<int>* original) {
     ExactNumbers numbers = NumbersOf(written);
     scene = written.scene;
     std::set<std::array<mpq_class, 4>> seen;
     std::size_t kept = 0;
+    if (original != nullptr)
+        original->clear();
     for (std::size_t i = 0; i < scene.spheres.size(); ++i)
         if (seen.insert(numbers.spheres[i]).second) {
             scene.spheres[kept] = scene.spheres[i];
             numbers.spheres[kept++] = numbers.spheres[i];
+            if (original != nullptr)
+                original->push_back(static_cast<int>(i));
         }
     scene.spheres.resize(kept);
     numbers.spheres.resize(kept);

@@ -62,7 +62,9 @@ class ExactStagedTracer {
 
 // NumbersOf(written), with every sphere that has the center and radius of an earlier one, as
 // written, left out of both the numbers and `kept` (the scene's doubles): it never wins
-// Listing 2-4's strict < yet ties on every pixel, and ties cost GMP. Throws as NumbersOf does.
-ExactNumbers NumbersWithoutRepeats(const WrittenScene& written, Scene& kept);
+// Listing 2-4's strict < yet ties on every pixel, and ties cost GMP. `original`, if given,
+// gets each kept sphere's index in the scene as written. Throws as NumbersOf does.
+ExactNumbers NumbersWithoutRepeats(const WrittenScene& written, Scene& kept,
+                                   std::vector<int>* original = nullptr);
 
 } // namespace cgfs

@@ -19,20 +19,29 @@
 namespace cgfs {
 
 void ForEachColumnBand(int Cw, const RenderControl& control,
-                       const std::function<void(int worker, Columns band)>& band) {
-    // Bands of adjacent columns, so that two threads seldom write one cache line of a row.
-    constexpr int kBand = 32;
-    const int first = -Cw / 2, bands = (Cw + kBand - 1) / kBand;
+                       const std::function<void(int worker, Columns band)>& band, int width) {
+    width = std::max(1, width);
+    const int first = -Cw / 2, bands = (Cw + width - 1) / width;
     ForEachIndex(bands, control, [&](int worker, int i) {
-        band(worker, {first + i * kBand, first + std::min(Cw, (i + 1) * kBand)});
+        band(worker, {first + i * width, first + std::min(Cw, (i + 1) * width)});
     });
+}
+
+int BandWidth(const Scene& scene, int Ch) {
+    // About two million ray-sphere tests a band: some 10 ms in double, 40 in long double.
+    const double tests = static_cast<double>(std::max(1, Ch)) *
+                         static_cast<double>(std::max<std::size_t>(1, scene.spheres.size()));
+    return static_cast<int>(std::clamp(2e6 / tests, 1.0, 32.0));
 }
 
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column) {
     ForEachColumnBand(Cw, control, [&](int worker, Columns band) {
-        for (int x = band.first; x < band.end; x++)
+        for (int x = band.first; x < band.end; x++) {
+            if (control.cancel != nullptr && control.cancel->load())
+                throw RenderCancelled();
             column(worker, x);
+        }
     });
 }
 

@@ -30,11 +30,16 @@ ThreadsStarted StartThreads(int wanted);
 void ForEachIndex(int count, const RenderControl& control,
                   const std::function<void(int worker, int i)>& task);
 
-// ForEachIndex over bands of adjacent x of Listing 2-2's outer loop, left to right.
+// ForEachIndex over bands of `width` adjacent x of Listing 2-2's outer loop, left to right.
 void ForEachColumnBand(int Cw, const RenderControl& control,
-                       const std::function<void(int worker, Columns band)>& band);
+                       const std::function<void(int worker, Columns band)>& band, int width = 32);
 
-// ForEachColumnBand, one x at a time.
+// How many columns a band of Listing 2-2 takes: 32 (two threads seldom write one cache line
+// of a row), fewer on a heavy scene, so that a band takes a few tens of milliseconds at most
+// and a cancel between bands acts at once.
+int BandWidth(const Scene& scene, int Ch);
+
+// ForEachColumnBand, one x at a time; cancel is honored between columns.
 void ForEachColumn(int Cw, const RenderControl& control,
                    const std::function<void(int worker, int x)>& column);
 
@@ -42,9 +47,10 @@ void ForEachColumn(int Cw, const RenderControl& control,
 // call of Render that paints only that band, so the image is Render's for every thread count.
 template <typename T = double, typename Formula = BookQuadratic>
 void RenderParallel(const Scene& scene, Canvas& canvas, const RenderControl& control) {
-    ForEachColumnBand(canvas.Cw(), control, [&scene, &canvas](int, Columns band) {
-        Render<T, Formula>(scene, canvas, band);
-    });
+    ForEachColumnBand(
+        canvas.Cw(), control,
+        [&scene, &canvas](int, Columns band) { Render<T, Formula>(scene, canvas, band); },
+        BandWidth(scene, canvas.Ch()));
 }
 
 } // namespace cgfs

@@ -11,6 +11,7 @@
 #include "common/image_file.h"
 #include "common/printable.h"
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <new>
@@ -90,7 +91,8 @@ void WarnOfShape(const Options& options, const Scene& scene, std::ostream& err) 
 
 // Renders into a canvas allocated whole before the render and writes it to `output`,
 // whose temporary exists before the render so that an unwritable folder fails at once.
-int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream& err) {
+int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream& out,
+                 std::ostream& err) {
     // The view's pixels only; its legend is in docs/views.md and the window's strip.
     try {
         ImageFileWriter writer(*options.output, ReplaceOf(options));
@@ -100,12 +102,20 @@ int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream
         RenderControl control;
         control.threads = options.threads;
         control.progress = [&](double fraction) { progress.Update(fraction); };
+        const auto start = std::chrono::steady_clock::now();
         RenderView(options.view, options.variant, scene, canvas, &stats, control);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         progress.Clear();
         writer.Write(canvas);
         writer.Commit();
         if (options.view == View::error)
             err << stats.differing_pixels << " pixels differ from the exact image\n";
+        // The window's line, from the same clock around the same call.
+        if (options.time)
+            out << "rendered " << Name(options.variant) << " " << Name(options.view) << " in " << ms
+                << " ms" << std::endl;
         return 0;
     } catch (const ImageFileError& e) {
         err << "chapter02_basic: error: " << e.what() << "\n";
@@ -208,7 +218,7 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     }
     WarnOfShape(options, scene, err);
     WarnOfThreads(options, err);
-    return RenderToFile(options, written, err);
+    return RenderToFile(options, written, out, err);
 }
 
 } // namespace cgfs

@@ -127,6 +127,10 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
             options.help = true;
         } else if (arg == "--force") {
             options.force = true;
+        } else if (arg == "--time") {
+            options.time = true;
+        } else if (arg == "--no-times") {
+            options.no_times = true;
         } else if (arg == "--version") {
             options.version = true;
         } else if (auto v = value("-o", "-o/--output")) {
@@ -193,6 +197,10 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
         throw UsageError("--diagram draws the scene's geometry; it cannot be combined with --view");
     if (options.force && !options.output)
         throw UsageError("--force replaces the file of -o; give -o FILE");
+    if (options.no_times && options.output)
+        throw UsageError("--no-times hides the window's times; -o shows none unless --time");
+    if (options.time && !options.output)
+        throw UsageError("--time prints the time of a render to -o FILE; the window shows its own");
     if (options.probe && options.output && !options.diagram)
         throw UsageError("--probe prints text; it cannot be combined with -o");
     if (options.probe && options.view != View::image)
@@ -201,7 +209,7 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
 }
 
 std::string Usage() {
-    return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm [--force]] [--size WxH]
+    return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm [--force] [--time]] [--size WxH]
                        [--precision P] [--quadratic Q] [--view V]
                        [--threads N] [--probe X,Y] [--diagram side|top]
 
@@ -212,6 +220,9 @@ or, with -o, into an image file.
 Options:
   -o, --output FILE   write a .png or .ppm image and exit; no window
   --force             with -o, replace FILE even if it is write-protected
+  --time              with -o, print the render's own time (as the window does)
+  --no-times          in the window, show no render times (for screenshots that
+                      stay the same from run to run)
   --size WxH          canvas size in pixels, each side 1..16384 (default 600x600);
                       give it the viewport's proportions, or spheres come out
                       as ellipses (a warning says so)
@@ -256,7 +267,8 @@ Window keys:
   Esc, Q              quit
 The strip under the picture shows the scene, the variant, the view and its
 legend, the last render's time, and the probe of the pixel under the mouse;
-a click prints that pixel's --probe on standard output.
+a click prints that pixel's --probe on standard output. The window can be
+resized: the picture is shown scaled, by a whole factor when one fits.
 
 Exit status: 0 on success, 1 when the image cannot be written or no display
 is available, 2 for a bad command line or scene file.

@@ -34,6 +34,8 @@ struct Options {
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     std::optional<DiagramPlane> diagram;      // --diagram side|top, with -o FILE.svg
     bool force = false;                       // --force: -o replaces a write-protected file
+    bool time = false;                        // --time: -o prints the render's time
+    bool no_times = false;                    // --no-times: the window shows no times
     bool help = false, version = false;
 };
 

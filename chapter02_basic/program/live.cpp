@@ -39,9 +39,12 @@ std::string Fixed(double v, int digits) {
 } // namespace
 
 std::string WindowTitle(const Variant& variant, View view, const std::string& scene_name,
-                        double render_ms) {
-    return "Chapter 2: Basic Raytracing | " + Name(variant) + " | " + Name(view) + " | " +
-           scene_name + " | " + Fixed(render_ms, 1) + " ms";
+                        std::optional<double> render_ms) {
+    std::string title =
+        "Chapter 2: Basic Raytracing | " + Name(variant) + " | " + Name(view) + " | " + scene_name;
+    if (render_ms)
+        title.append(" | ").append(Fixed(*render_ms, 1)).append(" ms");
+    return title;
 }
 
 std::vector<std::string> StripLines(const StripState& s) {
@@ -51,8 +54,9 @@ std::vector<std::string> StripLines(const StripState& s) {
         s.shown ? std::vector<std::string>{s.scene_name + " | " + Name(s.variant) + " | view " +
                                                Name(s.view) +
                                                (s.diagram.empty() ? "" : ", under the diagram") +
-                                               " | " + Fixed(s.render_ms, 1) + " ms, " +
-                                               Fixed(mrays, 1) + " Mrays/s",
+                                               (s.times ? " | " + Fixed(s.render_ms, 1) + " ms, " +
+                                                              Fixed(mrays, 1) + " Mrays/s"
+                                                        : ""),
                                            s.diagram.empty() ? Legend(s.view, s.stats) : s.diagram}
                 : std::vector<std::string>{s.scene_name + " | nothing shown yet"};
     if (!s.notice.empty())

@@ -20,8 +20,9 @@ Variant NextQuadratic(const Variant& variant);
 
 // "Chapter 2: Basic Raytracing | double/book | image | Figure 2-10 | 5.4 ms": the variant
 // first, so that a window manager that cuts the title short keeps it.
+// Without a time (none rendered yet, or --no-times) the title ends at the scene.
 std::string WindowTitle(const Variant& variant, View view, const std::string& scene_name,
-                        double render_ms);
+                        std::optional<double> render_ms);
 
 // What the strip shows; each entry is one line before wrapping.
 struct StripState {
@@ -30,6 +31,7 @@ struct StripState {
     View view = View::image;
     ViewStats stats;
     double render_ms = 0;
+    bool times = true;              // false: no time or rays per second (--no-times)
     long rays = 0;                  // Cw * Ch
     std::vector<std::string> probe; // StripProbe's lines for the pixel under the mouse
     std::string error;              // the last reload's error, if it failed

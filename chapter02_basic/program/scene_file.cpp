@@ -247,6 +247,18 @@ class Parser {
     Sphere ReadSphere();
 };
 
+// The digits of a decimal's significand from its first nonzero digit to its last.
+std::size_t SignificantDigits(std::string_view text) {
+    const std::size_t e = text.find_first_of("eE");
+    const std::string_view significand = text.substr(0, e);
+    const std::size_t first = significand.find_first_of("123456789");
+    if (first == std::string_view::npos)
+        return 0;
+    const std::size_t last = significand.find_last_of("123456789");
+    const std::string_view run = significand.substr(first, last - first + 1);
+    return run.size() - static_cast<std::size_t>(std::count(run.begin(), run.end(), '.'));
+}
+
 // A decimal number: optional sign, digits with an optional fraction, an
 // optional exponent; read to the nearest double by std::from_chars. Its text, which
 // ScenePlaces keeps, is the exact value (DecimalsOf).
@@ -295,6 +307,12 @@ Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
         Fail(p, Quote(run) + " is not a number; numbers are decimal, such as -1.5, .5 or 3e-8");
     }
     const std::string_view text = t_.substr(start, j - start);
+    if (const std::size_t significant = SignificantDigits(text);
+        significant > kMaxSignificantDigits)
+        Fail(p, "this number has " + std::to_string(significant) +
+                    " significant digits; a number here has at most " +
+                    std::to_string(kMaxSignificantDigits) +
+                    ", enough for any double exactly (exact arithmetic slows with every digit)");
     const std::string_view digits_text = text[0] == '+' ? text.substr(1) : text;
     double value = 0;
     const auto [end, ec] =

@@ -22,6 +22,11 @@ constexpr std::size_t kMaxSpheres = 10000;
 constexpr double kMinMagnitude = 1e-30;
 constexpr double kMaxMagnitude = 1e30;
 
+// A number has at most this many significant digits: enough to write any double of that
+// range exactly, and a bound on what --precision exact, whose cost grows with the digits,
+// may be given.
+constexpr std::size_t kMaxSignificantDigits = 150;
+
 // what() is the whole message: "FILE:LINE:COL: error: WHAT" or "FILE: error: WHAT".
 struct SceneError : std::runtime_error {
     using std::runtime_error::runtime_error;

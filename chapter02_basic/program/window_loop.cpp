@@ -13,10 +13,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -45,15 +49,99 @@ std::string SceneName(const Options& options) {
                : "Figure 2-10";
 }
 
+// The strip's probe, computed off the event loop: each request replaces the one waiting,
+// so a burst of mouse motions costs at most one probe more, and the loop never waits for one
+// (a probe of a 10,000-sphere scene takes a good part of a second).
+class StripProber {
+  public:
+    struct Request {
+        std::shared_ptr<const WrittenScene> scene;
+        int Cw, Ch, x, y;
+        Variant variant;
+    };
+
+    StripProber() : thread_([this] { Loop(); }) {}
+    ~StripProber() {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+    }
+
+    void Ask(Request request) {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            request_ = std::move(request);
+            ++asked_;
+        }
+        wake_.notify_one();
+    }
+
+    // The lines of the newest request's probe, once, when it is done.
+    std::optional<std::vector<std::string>> Take() {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (!result_ || result_serial_ != asked_)
+            return std::nullopt;
+        std::optional<std::vector<std::string>> lines = std::move(result_);
+        result_.reset();
+        return lines;
+    }
+
+    // Whether a probe is asked for and not yet taken.
+    bool Waiting() {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        return request_.has_value() || busy_ || result_.has_value();
+    }
+
+  private:
+    void Loop() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        for (;;) {
+            wake_.wait(lock, [&] { return stop_ || request_; });
+            if (stop_)
+                return;
+            const Request request = std::move(*request_);
+            request_.reset();
+            const long serial = asked_;
+            busy_ = true;
+            lock.unlock();
+            std::vector<std::string> lines;
+            try {
+                lines = StripProbe(Report(*request.scene, request.Cw, request.Ch, request.x,
+                                          request.y, request.variant));
+            } catch (const std::exception& e) {
+                lines = {std::string("probe failed: ") + e.what()};
+            }
+            lock.lock();
+            busy_ = false;
+            result_ = std::move(lines);
+            result_serial_ = serial;
+        }
+    }
+
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::optional<Request> request_;
+    std::optional<std::vector<std::string>> result_;
+    long asked_ = 0, result_serial_ = -1;
+    bool stop_ = false, busy_ = false;
+    std::thread thread_;
+};
+
 class WindowLoop {
   public:
     WindowLoop(const WrittenScene& scene, const Options& options)
-        : scene_(scene), options_(options), variant_(options.variant), view_(options.view),
-          window_(WindowTitle(variant_, view_, SceneName(options), 0), options.Cw, options.Ch),
+        : scene_(std::make_shared<const WrittenScene>(scene)), options_(options),
+          variant_(options.variant), view_(options.view),
+          window_(WindowTitle(variant_, view_, SceneName(options), std::nullopt), options.Cw,
+                  options.Ch),
           canvas_(options.Cw, options.Ch) {
         strip_.scene_name = SceneName(options);
         strip_.rays = static_cast<long>(options.Cw) * options.Ch;
         strip_.shown = false;
+        strip_.times = !options.no_times;
         if (options.scene_path)
             watch_.emplace(*options.scene_path);
     }
@@ -62,9 +150,15 @@ class WindowLoop {
     int Run();
 
   private:
+    // A render of the state now current: at once when none is in flight, else once the one
+    // in flight, cancelled, stops; requests meanwhile coalesce into one render.
+    void RequestRender();
     void StartRender();
     void StopRender();
     void FinishRender();
+    // Quits within 100 ms: the render is cancelled, and a render or probe that does not stop
+    // in time ends with the process.
+    int Quit();
     void Reload();
     void ShowStrip();
     // The strip's probe of the pixel under the mouse (or, over the diagram, the clicked one),
@@ -81,7 +175,7 @@ class WindowLoop {
         ShowStrip();
     }
     ProbeReport ProbeOf(int x, int y) const {
-        return Report(scene_, options_.Cw, options_.Ch, x, y, variant_);
+        return Report(*scene_, options_.Cw, options_.Ch, x, y, variant_);
     }
     // The canvas pixel under screen pixel (Sx, Sy), PutPixel's mapping backwards.
     std::optional<std::pair<int, int>> CanvasPixel(int Sx, int Sy) const {
@@ -91,7 +185,8 @@ class WindowLoop {
         return std::pair{x, y};
     }
 
-    WrittenScene scene_; // the scene file's doubles and its numbers as written
+    // The scene file's doubles and its numbers as written, shared with the render and the probe.
+    std::shared_ptr<const WrittenScene> scene_;
     const Options& options_;
     Variant variant_;
     View view_;
@@ -114,12 +209,22 @@ class WindowLoop {
     View next_view_ = View::image;
     std::exception_ptr render_error_;
     double render_ms_ = 0; // the render's own time, start to last pixel; read after the join
-    bool rendering_ = false, shown_ = false;
+    bool rendering_ = false, shown_ = false, pending_ = false;
     std::chrono::steady_clock::time_point notice_until_;
+    StripProber prober_;
 };
+
+void WindowLoop::RequestRender() {
+    pending_ = true;
+    if (rendering_)
+        cancel_ = true;
+    else
+        StartRender();
+}
 
 void WindowLoop::StartRender() {
     StopRender();
+    pending_ = false;
     cancel_ = false;
     done_ = false;
     progress_ = 0;
@@ -134,7 +239,7 @@ void WindowLoop::StartRender() {
             control.progress = [this](double f) { progress_ = f; };
             control.cancel = &cancel_;
             const auto start = std::chrono::steady_clock::now();
-            RenderView(next_view_, next_variant_, scene, canvas_, &next_stats_, control);
+            RenderView(next_view_, next_variant_, *scene, canvas_, &next_stats_, control);
             render_ms_ =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
@@ -160,6 +265,10 @@ void WindowLoop::FinishRender() {
     rendering_ = false;
     if (render_error_)
         std::rethrow_exception(render_error_); // out of memory: the window cannot go on
+    if (pending_) { // asked for while this one ran: it shows an older state
+        StartRender();
+        return;
+    }
     // Not the time the loop noticed the end, which waits for its next wake.
     strip_.render_ms = render_ms_;
     strip_.stats = next_stats_;
@@ -168,7 +277,9 @@ void WindowLoop::FinishRender() {
     shown_ = true;
     ShowPicture();
     strip_.shown = true;
-    window_.SetTitle(WindowTitle(next_variant_, next_view_, strip_.scene_name, strip_.render_ms));
+    window_.SetTitle(
+        WindowTitle(next_variant_, next_view_, strip_.scene_name,
+                    options_.no_times ? std::nullopt : std::optional(strip_.render_ms)));
     std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_) << " in "
               << strip_.render_ms << " ms" << std::endl;
 }
@@ -176,7 +287,7 @@ void WindowLoop::FinishRender() {
 void WindowLoop::ShowPicture() {
     if (diagram_) {
         const Diagram diagram =
-            MakeDiagram(scene_.scene, options_.Cw, options_.Ch, *diagram_, clicked_);
+            MakeDiagram(scene_->scene, options_.Cw, options_.Ch, *diagram_, clicked_);
         if (!diagram_canvas_)
             diagram_canvas_.emplace(options_.Cw, options_.Ch);
         DrawDiagram(diagram, *diagram_canvas_);
@@ -226,7 +337,7 @@ void WindowLoop::Save() {
 void WindowLoop::ProbeStrip() {
     const std::optional<std::pair<int, int>> probed = diagram_ ? clicked_ : mouse_;
     if (probed)
-        strip_.probe = StripProbe(ProbeOf(probed->first, probed->second));
+        prober_.Ask({scene_, options_.Cw, options_.Ch, probed->first, probed->second, variant_});
     else
         strip_.probe = {"move the mouse over the picture to probe a pixel; click prints --probe"};
 }
@@ -239,10 +350,11 @@ void WindowLoop::ShowStrip() {
                       "rendering %s, %s: %.0f%% (V, P, F start another; Q quits)",
                       Name(variant_).c_str(), Name(view_).c_str(), 100 * progress_.load());
         lines.insert(lines.begin() + 1, line);
-        window_.SetTitle(WindowTitle(variant_, view_, strip_.scene_name, 0) + " | rendering " +
-                         std::to_string(int(100 * progress_.load())) + "%");
+        window_.SetTitle(WindowTitle(variant_, view_, strip_.scene_name, std::nullopt) +
+                         " | rendering " + std::to_string(int(100 * progress_.load())) + "%");
     }
-    window_.SetStatus(lines);
+    if (window_.SetStatus(lines))
+        ShowPicture(); // the strip took room from the canvas, or gave it back
 }
 
 // A scene with an error keeps the last good image; the error shows until fixed.
@@ -250,18 +362,32 @@ void WindowLoop::Reload() {
     if (!options_.scene_path)
         return;
     try {
-        WrittenScene next = LoadWrittenScene(*options_.scene_path);
-        if (const auto range_error = CheckRange(variant_, next.scene))
+        auto next = std::make_shared<const WrittenScene>(LoadWrittenScene(*options_.scene_path));
+        if (const auto range_error = CheckRange(variant_, next->scene))
             throw SceneError(PrintableName(*options_.scene_path) + ": error: " + *range_error);
-        StopRender();
         scene_ = std::move(next);
         strip_.error.clear();
         ProbeStrip(); // the strip reads the new scene at once, not at the next mouse move
-        StartRender();
+        RequestRender();
     } catch (const SceneError& e) {
         strip_.error = e.what();
         std::cerr << e.what() << std::endl;
     }
+}
+
+int WindowLoop::Quit() {
+    cancel_ = true;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(80);
+    while ((rendering_ && !done_) || prober_.Waiting()) {
+        if (std::chrono::steady_clock::now() > until) {
+            // Cancel is checked between columns; one column of a heavy view can take longer.
+            std::cout.flush();
+            std::_Exit(0);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        (void)prober_.Take();
+    }
+    return 0;
 }
 
 int WindowLoop::Run() {
@@ -269,12 +395,17 @@ int WindowLoop::Run() {
     ShowStrip();
     auto last_strip = std::chrono::steady_clock::now();
     for (;;) {
-        const WindowEvent event = window_.WaitEvent(50);
+        // Woken often while a probe is on its way, so that the strip follows the mouse.
+        const WindowEvent event = window_.WaitEvent(prober_.Waiting() ? 5 : 50);
         const bool key = event.kind == WindowEvent::key_press;
         if (event.kind == WindowEvent::quit || (key && event.key == 'q'))
-            return 0;
+            return Quit();
         if (rendering_ && done_) {
             FinishRender();
+            ShowStrip();
+        }
+        if (std::optional<std::vector<std::string>> probe = prober_.Take()) {
+            strip_.probe = std::move(*probe);
             ShowStrip();
         }
         if (key && event.key == 's')
@@ -282,14 +413,14 @@ int WindowLoop::Run() {
         if (key && event.key == 'g')
             NextDiagram();
         if (key && (event.key == 'p' || event.key == 'f' || event.key == 'v')) {
-            const Variant next_variant = event.key == 'p'   ? NextPrecision(variant_, scene_.scene)
+            const Variant next_variant = event.key == 'p'   ? NextPrecision(variant_, scene_->scene)
                                          : event.key == 'f' ? NextQuadratic(variant_)
                                                             : variant_;
             const View next_view = event.key == 'v' ? NextView(view_) : view_;
             if (!(next_variant == variant_) || next_view != view_) {
                 variant_ = next_variant;
                 view_ = next_view;
-                StartRender(); // cancels the render in flight, if any
+                RequestRender(); // cancels the render in flight, if any
             } else if (event.key == 'f') {
                 Notice("F: exact has no formula to switch; P changes the precision");
             } else if (event.key == 'p') {
@@ -321,6 +452,11 @@ int WindowLoop::Run() {
         }
         if (event.kind == WindowEvent::redraw)
             ShowPicture();
+        if (event.kind == WindowEvent::resize) {
+            if (!diagram_ && !(shown_ && !rendering_))
+                window_.ClearCanvas(); // the picture shows, scaled, when its render ends
+            ShowPicture();
+        }
         // Over the diagram the mouse points at no pixel: the strip keeps the clicked one's.
         if (!diagram_ &&
             (event.kind == WindowEvent::mouse_move || event.kind == WindowEvent::click))

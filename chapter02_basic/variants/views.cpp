@@ -65,12 +65,16 @@ void RingTangents(Canvas& canvas, const std::vector<std::vector<std::pair<int, i
                 }
 }
 
-// Every pixel, Listing 2-2's order within a column, the columns on control's threads
-// (ForEachColumn honors its cancel); f(worker, x, y) may only write pixel (x, y).
+// Every pixel, Listing 2-2's order within a column, the columns on control's threads; cancel
+// is honored between pixels (a column of an exact view of 10,000 spheres can take a second);
+// f(worker, x, y) may only write pixel (x, y).
 template <typename F> void ForEachPixel(int Cw, int Ch, const RenderControl& control, F&& f) {
     ForEachColumn(Cw, control, [&](int worker, int x) {
-        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++)
+        for (int y = -Ch / 2; y < (Ch + 1) / 2; y++) {
+            if (control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed))
+                throw RenderCancelled();
             f(worker, x, y);
+        }
     });
 }
 
@@ -79,9 +83,9 @@ struct DepthBounds {
     double low, high;
 };
 
-// The depth view's two passes: the range of closest_t, then the grey of each pixel. bounds(x, y)
-// places each pixel's t; t(x, y) gives it, for the few pixels whose bounds do not settle the
-// range or the grey (docs/views.md, "Under --precision exact, fast").
+// The depth view's two passes: the range of closest_t, then the grey of each pixel. bounds(w, x,
+// y) places each pixel's t; t(w, x, y) gives it (w the worker asking), for the few pixels whose
+// bounds do not settle the range or the grey (docs/views.md, "Under --precision exact, fast").
 template <typename Bounds, typename T>
 void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const RenderControl& control,
                 Bounds bounds, T t) {
@@ -100,7 +104,7 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
     const auto min = [](double a, double b) { return std::min(a, b); };
     const auto max = [](double a, double b) { return std::max(a, b); };
     ForEachPixel(Cw, Ch, control.Pass(0, 3), [&](int w, int x, int y) {
-        if (const DepthBounds b = bounds(x, y); b.low < inf) {
+        if (const DepthBounds b = bounds(w, x, y); b.low < inf) {
             DepthBounds &near = nears[static_cast<std::size_t>(w)],
                         &far = fars[static_cast<std::size_t>(w)];
             near = {std::min(near.low, b.low), std::min(near.high, b.high)};
@@ -113,24 +117,24 @@ void PaintDepth(const Scene& scene, Canvas& canvas, ViewStats* stats, const Rend
     if (near.low < near.high || far.low < far.high) {
         std::vector<DepthBounds> ends(workers, {inf, -inf}); // (smallest t, largest t)
         ForEachPixel(Cw, Ch, control.Pass(1, 3), [&](int w, int x, int y) {
-            const DepthBounds b = bounds(x, y);
+            const DepthBounds b = bounds(w, x, y);
             if (!(b.low < inf) || (b.low > near.high && b.high < far.low))
                 return;
-            const double v = b.low == b.high ? b.low : t(x, y);
+            const double v = b.low == b.high ? b.low : t(w, x, y);
             DepthBounds& e = ends[static_cast<std::size_t>(w)];
             e = {std::min(e.low, v), std::max(e.high, v)};
         });
         t_near = merged(ends, min).low, t_far = merged(ends, max).high;
     }
-    ForEachPixel(Cw, Ch, control.Pass(2, 3), [&](int, int x, int y) {
-        const DepthBounds b = bounds(x, y);
+    ForEachPixel(Cw, Ch, control.Pass(2, 3), [&](int w, int x, int y) {
+        const DepthBounds b = bounds(w, x, y);
         Color grey = scene.background_color;
         if (b.low < inf) {
             // Two neighbouring doubles that paint one grey paint t's, whichever it is.
             const Color low = DepthColor(b.low, t_near, t_far);
             const bool settled = b.low == b.high || (std::nextafter(b.low, inf) == b.high &&
                                                      DepthColor(b.high, t_near, t_far) == low);
-            grey = settled ? low : DepthColor(t(x, y), t_near, t_far);
+            grey = settled ? low : DepthColor(t(w, x, y), t_near, t_far);
         }
         canvas.PutPixel(x, y, grey);
     });
@@ -149,13 +153,13 @@ void RenderRoundedView(View view, const Scene& scene, Canvas& canvas, ViewStats*
     const Vec3<T> O(0, 0, 0);
     if (view == View::depth) {
         // The probe's closest_t: Listing 2-4's choice, kept with the root it chose.
-        const auto closest_t = [&](int x, int y) {
+        const auto closest_t = [&](int, int x, int y) {
             return static_cast<double>(ProbePixel<T, Formula>(scene, Cw, Ch, x, y).closest_t);
         };
         PaintDepth(
             scene, canvas, stats, control,
-            [&](int x, int y) {
-                const double t = closest_t(x, y);
+            [&](int w, int x, int y) {
+                const double t = closest_t(w, x, y);
                 return DepthBounds{t, t};
             },
             closest_t);
@@ -233,11 +237,11 @@ void RenderExactView(View view, const WrittenScene& written, Canvas& canvas, Vie
     if (view == View::depth) {
         PaintDepth(
             scene, canvas, stats, control,
-            [&](int x, int y) {
-                const auto [low, high] = decide.DepthBounds(x, y);
+            [&](int w, int x, int y) {
+                const auto [low, high] = decide.DepthBounds(w, x, y);
                 return DepthBounds{low, high};
             },
-            [&](int x, int y) { return decide.Depth(x, y); });
+            [&](int w, int x, int y) { return decide.Depth(w, x, y); });
         return;
     }
     std::vector<std::vector<std::pair<int, int>>> tangents(static_cast<std::size_t>(workers));

@@ -19,19 +19,25 @@ TEST_CASE("wrap: at spaces, never inside a word that fits a line") {
     CHECK(WrapText("a b", 0, 10).empty());
 }
 
-TEST_CASE("wrap: a word longer than a line is cut between characters, UTF-8 kept whole") {
-    CHECK(WrapText("abcdefghij", 4, 10) == Lines{"abcd", "efgh", "ij"});
-    CHECK(WrapText("x abcdefgh", 4, 10) == Lines{"x", "abcd", "efgh"});
-    // Each of these is one character of two bytes: a line holds three of them.
-    CHECK(WrapText("\u00e9\u00e9\u00e9\u00e9", 3, 10) == Lines{"\u00e9\u00e9\u00e9", "\u00e9"});
+TEST_CASE("wrap: a word longer than a line keeps its ends around \"...\", UTF-8 kept whole") {
+    CHECK(WrapText("abcdefghij", 7, 10) == Lines{"ab...ij"});
+    CHECK(WrapText("abcdefghij", 8, 10) == Lines{"ab...hij"});
+    CHECK(WrapText("x abcdefghij y", 8, 10) == Lines{"x", "ab...hij", "y"});
+    // A long path keeps its file name and its place: the error's words stay whole.
+    const std::string path = "/home/reader/" + std::string(300, 'd') + "/live.scene:10:16:";
+    const Lines lines = WrapText(path + " error: expected a number", 40, 10);
+    CHECK(lines == Lines{"/home/reader/ddddd...d/live.scene:10:16:", "error: expected a number"});
+    // Each of these is one character of two bytes.
+    CHECK(WrapText("\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9", 5, 10) ==
+          Lines{"\u00e9...\u00e9"});
 }
 
-TEST_CASE("wrap: stops at max_lines, however long the text") {
+TEST_CASE("wrap: linear in the text, and stops at max_lines") {
     // A rational of four million digits, as a hostile scene's probe can print.
     const std::string digits(4'000'000, '7');
     const Lines lines = WrapText("a = " + digits + "/3", 80, 6);
-    REQUIRE(lines.size() == 6);
+    REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "a =");
-    CHECK(lines[1] == std::string(80, '7'));
-    CHECK(lines[5] == std::string(80, '7'));
+    CHECK(lines[1] == std::string(38, '7') + "..." + std::string(37, '7') + "/3");
+    CHECK(WrapText(std::string(100, 'x') + " y z", 80, 1).size() == 1);
 }

@@ -134,6 +134,16 @@ TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") 
                                   }),
                     RenderCancelled);
     CHECK(columns.load() < 1000);
+    // On one thread, cancel acts at the next column, not at the end of a 32-column band.
+    cancel = false;
+    columns = 0;
+    CHECK_THROWS_AS(ForEachColumn(1000, RenderControl{1, nullptr, &cancel},
+                                  [&](int, int) {
+                                      if (++columns == 3)
+                                          cancel = true;
+                                  }),
+                    RenderCancelled);
+    CHECK(columns.load() == 3);
     // An exception in a worker reaches the caller.
     CHECK_THROWS_AS(ForEachColumn(10, RenderControl{3, nullptr, nullptr},
                                   [](int, int x) {
@@ -141,6 +151,25 @@ TEST_CASE("parallel render: every column once, progress to 1, cancel stops it") 
                                           throw std::bad_alloc();
                                   }),
                     std::bad_alloc);
+}
+
+TEST_CASE("parallel render: Listing 2-2's bands narrow as the scene grows heavy") {
+    Scene scene = Figure2_10Scene();
+    CHECK(BandWidth(scene, 600) == 32);
+    scene.spheres.resize(2000, scene.spheres.front());
+    CHECK(BandWidth(scene, 600) == 1); // 2e6 / (600 x 2000) < 2
+    CHECK(BandWidth(scene, 100) == 10);
+    // The bands cover the canvas once whatever their width: 600 columns in bands of 7.
+    std::vector<int> seen(600);
+    ForEachColumnBand(
+        600, RenderControl{2, nullptr, nullptr},
+        [&](int, Columns band) {
+            CHECK(band.end - band.first <= 7);
+            for (int x = band.first; x < band.end; ++x)
+                ++seen[static_cast<std::size_t>(x + 300)];
+        },
+        7);
+    CHECK(std::count(seen.begin(), seen.end(), 1) == 600);
 }
 
 TEST_CASE("parallel render: each worker keeps to its own run, then helps from the back") {

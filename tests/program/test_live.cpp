@@ -2,9 +2,12 @@
 
 #include "chapter02_basic/program/live.h"
 #include "chapter02_basic/variants/probe.h"
+#include "common/window_layout.h"
+#include "common/wrap.h"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <sstream>
 
 using namespace cgfs;
@@ -41,6 +44,9 @@ TEST_CASE("window keys") {
         CHECK(WindowTitle(Variant{Precision::exact, Quadratic::book}, View::depth, "wide.scene",
                           0.05) ==
               "Chapter 2: Basic Raytracing | exact | depth | wide.scene | 0.1 ms");
+        // Before the first render, and under --no-times: no time at all, not 0.0 ms.
+        CHECK(WindowTitle(Variant{}, View::image, "Figure 2-10", std::nullopt) ==
+              "Chapter 2: Basic Raytracing | double/book | image | Figure 2-10");
     }
 }
 
@@ -89,6 +95,9 @@ TEST_CASE("window strip") {
         const auto lines = StripLines(s);
         REQUIRE(lines.size() == 4);
         CHECK(lines[0] == "Figure 2-10 | long-double/stable | view error | 12.5 ms, 28.8 Mrays/s");
+        StripState timeless = s;
+        timeless.times = false; // --no-times
+        CHECK(StripLines(timeless)[0] == "Figure 2-10 | long-double/stable | view error");
         CHECK(lines[1] == "42 pixels differ from the exact image (magenta); the rest faded");
         CHECK(lines[2] == "probe line");
         CHECK(lines[3] ==
@@ -110,4 +119,52 @@ TEST_CASE("window strip") {
         CHECK(StripLines(s).back() ==
               "keys: V view  P precision  F formula  G diagram  R reload  S save  Q quit");
     }
+}
+
+TEST_CASE("window strip: its longest text, wrapped, fits the window's strip") {
+    // The longest the strip shows: a long path in the name and the error, exact fractions of
+    // a thousand digits, a notice and a diagram's legend, in a 600-pixel window (73 columns of
+    // DejaVu Sans Mono at 13 points: 8 pixels each, a 6-pixel margin a side).
+    const std::size_t columns = (600 - 2 * 6) / 8;
+    const std::string path = "/home/reader/" + std::string(3000, 'p') + "/live.scene";
+    ProbeReport r = Report(Figure2_10Scene(), 600, 600, 0, -150, Variant{Precision::exact});
+    r.spheres[0].a = std::string(1000, '1') + "/" + std::string(1000, '3');
+    StripState s;
+    s.scene_name = path;
+    s.variant = Variant{Precision::exact};
+    s.render_ms = 123456.7;
+    s.rays = 360000;
+    s.probe = StripProbe(r);
+    s.error = path + ":10:16: error: radius '1 2': expected one number, found a second at 10:18";
+    s.notice = "S: not saved: " + path + ".png: cannot create a file in the folder '" + path +
+               "': Permission denied";
+    s.diagram = "diagram, side (the y-z plane, z to the right): O the black dot, the viewport "
+                "the thick line at d, the FOV dashed, each sphere a tinted circle";
+    const auto words = [](const std::string& text) {
+        std::vector<std::string> w;
+        std::istringstream in(text);
+        for (std::string word; in >> word;)
+            w.push_back(word);
+        return w;
+    };
+    // Each row fits the width; each of its words is a whole word of the line, or a word too
+    // long for any row shortened around "..."; and the strip the window gives them holds all.
+    std::vector<std::string> rows;
+    for (const std::string& line : StripLines(s)) {
+        const std::vector<std::string> whole = words(line);
+        for (const std::string& row : WrapText(line, columns, 64)) {
+            CHECK(row.size() <= columns);
+            for (const std::string& word : words(row))
+                CHECK_MESSAGE((std::find(whole.begin(), whole.end(), word) != whole.end() ||
+                               word.find("...") != std::string::npos),
+                              word);
+            rows.push_back(row);
+        }
+    }
+    const int line_height = 17, needed = 2 * 6 + static_cast<int>(rows.size()) * line_height;
+    const WindowLayout layout = LayOut(600, 740, 600, 600, needed);
+    CHECK(layout.strip.h >= needed);
+    CHECK(layout.strip.y + layout.strip.h <= 740);
+    CHECK(layout.canvas.h + layout.strip.h == 740);
+    CHECK(rows.size() >= 12); // long enough that a fixed 140-pixel strip would lose lines
 }

@@ -250,6 +250,24 @@ TEST_CASE("scene file: errors without a position") {
           "most 1048576 bytes");
 }
 
+TEST_CASE("scene file: a number has at most kMaxSignificantDigits significant digits") {
+    const auto with_radius = [](const std::string& r) {
+        return std::string(kHeader) + "sphere {\n    center = (0, 0, 3)\n    radius = " + r +
+               "\n    color = (1, 2, 3)\n}\n";
+    };
+    // 150: leading zeros, the point, trailing zeros and the exponent are not counted.
+    const std::string most = "0.0001" + std::string(148, '0') + "1000e2";
+    CHECK(ParseScene(with_radius(most), "t.scene").spheres.size() == 1);
+    const std::string one_more = "1" + std::string(148, '2') + "3.5e-140";
+    CHECK(MessageOf(with_radius(one_more)) ==
+          "t.scene:5:14: error: this number has 151 significant digits; a number here has at most "
+          "150, enough for any double exactly (exact arithmetic slows with every digit)");
+    // The red team's radius: 1. with a thousand zeros and a 1.
+    CHECK(
+        MessageOf(with_radius("1." + std::string(1000, '0') + "1")).find("has 1002 significant") !=
+        std::string::npos);
+}
+
 TEST_CASE("scene file: at most kMaxSpheres spheres") {
     std::string text = kHeader;
     for (std::size_t i = 0; i < kMaxSpheres; ++i)

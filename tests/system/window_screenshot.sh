@@ -2,7 +2,8 @@
 # Makes a screenshot of the chapter02_basic window, frame and strip included, in
 # a virtual X server with a window manager:
 #   tests/system/window_screenshot.sh BIN OUT.png X,Y [ARGS...]
-# moves the mouse over canvas pixel (X, Y) so that the strip shows its probe.
+# moves the mouse over canvas pixel (X, Y) so that the strip shows its probe. The window
+# runs with --no-times, so that the picture is the same from run to run.
 # docs/images/window.png is made by:
 #   tests/system/window_screenshot.sh build/default/chapter02_basic/chapter02_basic docs/images/window.png 0,-150
 set -euo pipefail
@@ -21,7 +22,7 @@ bin=$2 out=$3 x=${4%,*} y=${4#*,}
 shift 4
 openbox >/dev/null 2>&1 &
 sleep 1
-"$bin" "$@" >out.txt 2>err.txt &
+"$bin" --no-times "$@" >out.txt 2>err.txt &
 pid=$!
 wid=$(find_window)
 # Canvas pixel (x, y) is screen pixel (floor(Cw/2) + x, ceil(Ch/2) - 1 - y); the canvas is

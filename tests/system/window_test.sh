@@ -35,7 +35,7 @@ done
 cat >inside.sh <<'INSIDE'
 set -euo pipefail
 source "$1"
-bin=$2 scene=$3 memory=$4
+bin=$2 scene=$3 memory=$4 heavy=$5
 
 title_has() {
     local wid=$1 want=$2
@@ -103,6 +103,18 @@ for view in viewport discriminant depth regions error image; do
     if [ "$view" = viewport ]; then wait_strip_change "$wid" 600x600 strip1.png; fi
 done
 
+# The time shown is the render's own: the last image render's (its line on stdout and the
+# title's), against the median of three -o --time runs of the same render, within 3x + 3 ms
+# (the loop's 50 ms wake-up once made a 5 ms render read 55 ms).
+window_ms=$(grep '^rendered double/book image in ' out.txt | tail -1 | awk '{print $5}')
+title_ms=$(xdotool getwindowname "$wid" | awk -F' [|] ' '{print $NF}' | awk '{print $1}')
+file_ms=$(for _ in 1 2 3; do "$bin" -o timed.png --time; done | awk '{print $5}' | sort -g | sed -n 2p)
+for shown in "$window_ms" "$title_ms"; do
+    awk -v w="$shown" -v f="$file_ms" 'BEGIN { exit !(w <= 3 * f + 3 && w >= f / 3 - 3) }' ||
+        fail "the window shows $shown ms for a render that -o --time times at $file_ms ms"
+done
+echo "the window's render time ($window_ms ms, title $title_ms) is -o --time's ($file_ms ms) within 3x + 3 ms"
+
 xdotool key q
 wait_exit "$pid" || fail "Q: exit status $?"
 echo "Q quits with status 0"
@@ -116,10 +128,34 @@ eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$WIDTH" = 600 ] && [ "$HEIGHT" = 197 ] || fail "window is ${WIDTH}x${HEIGHT}, not 600x197"
 wait_for_canvas "$wid" 101x57 small.png
 echo "window shows the 101x57 render at its top-left"
+
+# Resized, the canvas is shown at the largest whole factor that fits above the strip
+# (here 3: 57 x 3 + 140 <= 320), nearest neighbour; a click maps back to the canvas pixel.
+xdotool windowsize "$wid" 600 320
+convert small.png -sample 300% small_x3.png
+wait_for_canvas "$wid" 303x171 small_x3.png
+"$bin" --size 101x57 --probe 0,0 >probe_small.txt
+xdotool mousemove --window "$wid" 151 85 click 1
+for _ in $(seq 50); do grep -q '^color ' out.txt && break; sleep 0.1; done
+sed -n '/^variant /,/^color /p' out.txt >clicked_small.txt
+diff probe_small.txt clicked_small.txt >/dev/null || fail "the scaled click printed: $(cat clicked_small.txt)"
+echo "resized to 600x320, the canvas shows at factor 3, and a click at (151, 85) probes (0, 0)"
 xdotool windowfocus --sync "$wid"
 xdotool key Escape
 wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
+
+# A canvas larger than the screen opens reduced to fit it, title and strip on the screen.
+"$bin" --size 1920x1080 --view viewport >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+eval "$(xdotool getwindowgeometry --shell "$wid")"
+[ "$X" -ge 0 ] && [ "$Y" -ge 0 ] && [ $((X + WIDTH)) -le 1280 ] && [ $((Y + HEIGHT)) -le 1024 ] ||
+    fail "the 1920x1080 canvas's window is ${WIDTH}x${HEIGHT} at ($X, $Y), off a 1280x1024 screen"
+echo "a 1920x1080 canvas opens as a ${WIDTH}x${HEIGHT} window at ($X, $Y), on the screen"
+xdotool windowfocus --sync "$wid"
+xdotool key q
+wait_exit "$pid" || fail "Q: exit status $?"
 
 # Peak memory, scaled: the window may hold at most 2.5 GB at 16384 x 16384, so
 # 2.5 GB / 16 = 156 MB at 4096 x 4096 (the canvas is 50 MB of it).
@@ -127,10 +163,12 @@ if [ "$memory" = 1 ]; then
     /usr/bin/time -f %M -o rss.txt "$bin" --size 4096x4096 >out.txt 2>err.txt &
     for _ in $(seq 100); do grep -q "^rendered" out.txt && break; sleep 0.1; done
     # The window found may still be the one before, going away (BadWindow): find it again.
+    # (The window quits before xdotool's key release reaches it: that one may fail.)
     for _ in $(seq 20); do
         wid=$(find_window)
         xdotool windowfocus --sync "$wid" 2>/dev/null || true
         xdotool key --window "$wid" q 2>/dev/null && break
+        [ -s rss.txt ] && break
         sleep 0.2
     done
     for _ in $(seq 50); do [ -s rss.txt ] && break; sleep 0.1; done
@@ -138,6 +176,22 @@ if [ "$memory" = 1 ]; then
     [ "$kb" -le 156250 ] || fail "the 4096x4096 window peaked at $kb kB"
     echo "the 4096x4096 window peaks at $kb kB (at most 156250)"
 fi
+
+# Q during a heavy render (2,000 spheres in long double on one thread, seconds long):
+# the window quits at once, and V presses meanwhile do not queue renders.
+"$bin" "$heavy" --precision long-double --threads 1 >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+sleep 0.5
+xdotool windowfocus --sync "$wid"
+xdotool key v v v v
+sleep 0.3
+start=$(date +%s%3N)
+xdotool key q
+wait_exit "$pid" || fail "Q during a heavy render: exit status $?"
+elapsed=$(($(date +%s%3N) - start))
+[ "$elapsed" -lt 600 ] || fail "Q during a heavy render took $elapsed ms"
+echo "Q during a heavy render quits in $elapsed ms (xdotool's own time included)"
 
 # Signals: SIGTERM while the window is busy rendering, SIGINT while it waits.
 "$bin" --size 6000x6000 --precision long-double --quadratic stable >out.txt 2>err.txt &
@@ -263,5 +317,6 @@ xdotool key q
 wait_exit "$pid" || fail "Q: exit status $?"
 INSIDE
 
-xvfb-run -a -s "-screen 0 1024x768x24" bash inside.sh "$here/window_lib.sh" "$bin" "$scene" "$memory"
+xvfb-run -a -s "-screen 0 1280x1024x24" bash inside.sh "$here/window_lib.sh" "$bin" "$scene" "$memory" \
+    "$(realpath "$here/../../bench/scenes/random_2000.scene")"
 echo "window test passed"
