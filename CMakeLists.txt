@@ -27,12 +27,27 @@ if(CGFS_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
-find_package(glm REQUIRED)
-find_package(SDL2 REQUIRED)
-find_package(SDL2_ttf REQUIRED) # the window's status strip
-find_package(PkgConfig REQUIRED)
-find_package(PNG REQUIRED) # libpng writes PNGs row by row
-pkg_check_modules(gmpxx REQUIRED IMPORTED_TARGET gmpxx) # exact arithmetic for --precision exact
+# What the program needs; without one, configuring stops with a line naming its package.
+function(cgfs_require found what debian fedora homebrew)
+  if(NOT ${found})
+    message(FATAL_ERROR "${what} not found: install ${debian} (Debian, Ubuntu), ${fedora} "
+      "(Fedora) or ${homebrew} (Homebrew); .ci/install-deps run installs the Debian ones")
+  endif()
+endfunction()
+find_package(glm QUIET)
+cgfs_require(glm_FOUND "GLM" libglm-dev glm-devel glm)
+find_package(SDL2 QUIET)
+cgfs_require(SDL2_FOUND "SDL2" libsdl2-dev SDL2-devel sdl2)
+find_package(SDL2_ttf QUIET) # the window's status strip
+cgfs_require(SDL2_ttf_FOUND "SDL2_ttf" libsdl2-ttf-dev SDL2_ttf-devel sdl2_ttf)
+find_package(PkgConfig QUIET)
+cgfs_require(PKG_CONFIG_FOUND "pkg-config" pkg-config pkgconf pkg-config)
+find_package(PNG QUIET) # libpng writes PNGs row by row
+cgfs_require(PNG_FOUND "libpng" libpng-dev libpng-devel libpng)
+# Exact arithmetic for --precision exact: GMP's C library and gmpxx.h's inline classes; not
+# libgmpxx, whose stream operators (unused here) are built for one C++ library.
+pkg_check_modules(gmp QUIET IMPORTED_TARGET gmp)
+cgfs_require(gmp_FOUND "GMP" libgmp-dev gmp-devel gmp)
 
 add_subdirectory(common)
 add_subdirectory(chapter02_basic)

@@ -5,10 +5,10 @@
 add_library(cgfs_bench STATIC bench_common.cpp)
 target_link_libraries(cgfs_bench PUBLIC cgfs_program)
 add_library(cgfs_ladder STATIC performance/ladder.cpp)
-target_link_libraries(cgfs_ladder PUBLIC cgfs_program PRIVATE PkgConfig::gmpxx)
+target_link_libraries(cgfs_ladder PUBLIC cgfs_program PRIVATE PkgConfig::gmp)
 add_executable(accuracy_study accuracy/main.cpp accuracy/conclusions.cpp accuracy/options.cpp
   accuracy/report.cpp accuracy/study.cpp accuracy/summary.cpp)
-target_link_libraries(accuracy_study PRIVATE cgfs_bench PkgConfig::gmpxx)
+target_link_libraries(accuracy_study PRIVATE cgfs_bench PkgConfig::gmp)
 add_executable(performance performance/main.cpp performance/measure.cpp
   performance/options.cpp performance/plot.cpp performance/report.cpp performance/timing.cpp)
 target_link_libraries(performance PRIVATE cgfs_bench cgfs_ladder)

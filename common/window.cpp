@@ -7,6 +7,7 @@
 #include <SDL_ttf.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <tuple>
@@ -19,7 +20,8 @@ struct Window::Impl {
     SDL_Window* window = nullptr;
     TTF_Font* font = nullptr;
     int Cw = 0, Ch = 0;
-    int strip_needed = kStripHeight; // the height the strip's last lines need
+    int strip_needed = kStripHeight; // the height the strip's last lines need, 0 without a font
+    std::string note;
     bool sdl_initialized = false, ttf_initialized = false;
 
     // The layout for the window's size now.
@@ -67,6 +69,24 @@ int QuietSDLInit() {
     return status;
 }
 
+// The strip's font: $CGFS_FONT alone when set; else the one found at configure time, then
+// where Debian, Fedora, Arch, Homebrew and macOS keep a monospace one.
+std::vector<std::string> FontCandidates() {
+    if (const char* chosen = std::getenv("CGFS_FONT"); chosen != nullptr && *chosen != '\0')
+        return {chosen};
+    std::vector<std::string> candidates;
+    if (*CGFS_FONT_PATH != '\0')
+        candidates.push_back(CGFS_FONT_PATH);
+    for (const char* path :
+         {"/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf",
+          "/usr/share/fonts/dejavu-sans-mono-fonts/DejaVuSansMono.ttf",
+          "/usr/share/fonts/TTF/DejaVuSansMono.ttf", "/usr/local/share/fonts/DejaVuSansMono.ttf",
+          "/opt/homebrew/share/fonts/DejaVuSansMono.ttf", "/System/Library/Fonts/Menlo.ttc",
+          "/System/Library/Fonts/Monaco.ttf"})
+        candidates.push_back(path);
+    return candidates;
+}
+
 } // namespace
 
 Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_unique<Impl>()) {
@@ -86,19 +106,27 @@ Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_uniqu
     if (TTF_Init() != 0)
         throw WindowError(std::string("cannot start SDL_ttf: ") + TTF_GetError());
     impl_->ttf_initialized = true;
-    impl_->font = TTF_OpenFont(CGFS_FONT_PATH, 13);
-    if (!impl_->font)
-        throw WindowError(std::string("cannot open the font " CGFS_FONT_PATH ": ") +
-                          TTF_GetError());
+    const std::vector<std::string> fonts = FontCandidates();
+    for (const std::string& path : fonts)
+        if ((impl_->font = TTF_OpenFont(path.c_str(), 13)) != nullptr)
+            break;
+    if (!impl_->font) {
+        impl_->strip_needed = 0;
+        impl_->note =
+            "no monospace font for the strip (tried " + fonts.front() +
+            (fonts.size() > 1 ? " and " + std::to_string(fonts.size() - 1) + " more" : "") +
+            "; CGFS_FONT=FILE.ttf names one): the window shows the picture alone";
+    }
     impl_->Cw = Cw;
     impl_->Ch = Ch;
     // Larger than the screen, it opens reduced, title and strip on the screen.
     SDL_Rect usable{0, 0, 1 << 14, 1 << 14};
     SDL_GetDisplayUsableBounds(0, &usable);
-    auto [width, height] = OpeningSize(Cw, Ch, kStripHeight, kMinWidth, usable.w, usable.h);
-    if (height < Ch + kStripHeight) // reduced: leave room for a window manager's title bar too
-        std::tie(width, height) = OpeningSize(Cw, Ch, kStripHeight, kMinWidth, usable.w,
-                                              std::max(kStripHeight + 1, usable.h - 40));
+    const int strip = impl_->strip_needed, min_width = strip > 0 ? kMinWidth : 1;
+    auto [width, height] = OpeningSize(Cw, Ch, strip, min_width, usable.w, usable.h);
+    if (height < Ch + strip) // reduced: leave room for a window manager's title bar too
+        std::tie(width, height) =
+            OpeningSize(Cw, Ch, strip, min_width, usable.w, std::max(strip + 1, usable.h - 40));
     impl_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
                                      width, height, SDL_WINDOW_RESIZABLE);
     SDL_Surface* surface = impl_->window ? SDL_GetWindowSurface(impl_->window) : nullptr;
@@ -106,7 +134,8 @@ Window::Window(const std::string& title, int Cw, int Ch) : impl_(std::make_uniqu
         throw WindowError("cannot open a " + std::to_string(width) + "x" + std::to_string(height) +
                           " window: " + SDL_GetError() + advice);
     // Small enough for any screen, large enough for a readable strip.
-    SDL_SetWindowMinimumSize(impl_->window, 320, kStripHeight + 16);
+    if (strip > 0)
+        SDL_SetWindowMinimumSize(impl_->window, 320, kStripHeight + 16);
     SDL_FillRect(surface, nullptr, SDL_MapRGB(surface->format, 255, 255, 255));
 }
 
@@ -176,7 +205,7 @@ void Window::ClearCanvas() {
 
 bool Window::SetStatus(const std::vector<std::string>& lines) {
     SDL_Surface* surface = SDL_GetWindowSurface(impl_->window);
-    if (!surface)
+    if (!surface || !impl_->font)
         return false;
     const int margin = 6,
               line_height = std::max(TTF_FontLineSkip(impl_->font), TTF_FontHeight(impl_->font));
@@ -226,6 +255,10 @@ bool Window::SetStatus(const std::vector<std::string>& lines) {
     }
     impl_->Present();
     return !(layout.canvas == before.canvas);
+}
+
+const std::string& Window::Note() const {
+    return impl_->note;
 }
 
 void Window::Present() {

@@ -30,8 +30,10 @@ class Window {
     // A canvas narrower than this widens the window, so that the strip stays readable.
     static constexpr int kMinWidth = 600;
 
-    // Opens at the canvas's size plus the strip, reduced to fit the screen. Throws
-    // WindowError when there is no usable display or font.
+    // Opens at the canvas's size plus the strip, reduced to fit the screen. The strip's
+    // font is the file $CGFS_FONT names, else the first monospace font of a short list
+    // (Debian, Fedora, Arch, Homebrew, macOS); without one the window has no strip, and
+    // Note() says why. Throws WindowError when there is no usable display.
     Window(const std::string& title, int Cw, int Ch);
     ~Window();
     Window(const Window&) = delete;
@@ -47,6 +49,8 @@ class Window {
     // changed, so that the caller shows it again.
     bool SetStatus(const std::vector<std::string>& lines);
     void SetTitle(const std::string& title);
+    // Why the window has no strip (no font), or empty.
+    const std::string& Note() const;
     // Presents what the window already holds (after an expose), without a canvas.
     void Present();
     // Waits at most timeout_ms for the next event the program cares about.

@@ -34,7 +34,22 @@ add_custom_command(OUTPUT ${test_scenes_dir}/concentric_ulp_10000.scene
 add_custom_target(test_scenes DEPENDS ${test_scenes_dir}/concentric_ulp_10000.scene)
 add_executable(chapter02_tests main.cpp ${test_sources})
 add_dependencies(chapter02_tests test_scenes)
-target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_ladder doctest::doctest PkgConfig::gmpxx)
+target_link_libraries(chapter02_tests PRIVATE cgfs_program cgfs_ladder doctest::doctest)
+# The tests print rationals through GMP's stream operators, which libgmpxx defines for one
+# C++ library: Debian's for libstdc++. Under libc++ they come from gmp_streams.cpp.
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#include <version>
+#ifndef _LIBCPP_VERSION
+#error not libc++
+#endif
+int main() {}" CGFS_LIBCXX)
+if(CGFS_LIBCXX)
+  target_sources(chapter02_tests PRIVATE gmp_streams.cpp)
+  target_link_libraries(chapter02_tests PRIVATE PkgConfig::gmp)
+else()
+  pkg_check_modules(gmpxx REQUIRED IMPORTED_TARGET gmpxx)
+  target_link_libraries(chapter02_tests PRIVATE PkgConfig::gmpxx)
+endif()
 target_compile_definitions(chapter02_tests PRIVATE
   CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGFS_VERSION="${PROJECT_VERSION}"
   CGFS_TEST_SCENES_DIR="${test_scenes_dir}")

@@ -30,7 +30,7 @@ long double RoundToLongDouble(const ExactRoot& root, int* comparisons = nullptr)
 // A decimal's value: its significand times or over a power of ten, exactly.
 mpq_class Rational(const Decimal& decimal);
 
-// The double nearest to q, ties to even: what std::from_chars reads a decimal as.
+// The double nearest to q, ties to even: what the scene parser (strtod) reads a decimal as.
 double NearestDouble(const mpq_class& q);
 // The long double nearest to q, ties to even (for a q whose magnitude a long double can hold).
 long double NearestLongDouble(const mpq_class& q);

@@ -9,12 +9,17 @@ FileWatch::Signature FileWatch::Read() const {
     struct stat info {};
     if (::stat(path_.c_str(), &info) != 0)
         return {};
+#if defined(__APPLE__)
+    const struct timespec modified = info.st_mtimespec; // macOS's name for POSIX's st_mtim
+#else
+    const struct timespec modified = info.st_mtim;
+#endif
     return {true,
             info.st_dev,
             info.st_ino,
             info.st_size,
-            static_cast<long>(info.st_mtim.tv_sec),
-            static_cast<long>(info.st_mtim.tv_nsec)};
+            static_cast<long>(modified.tv_sec),
+            static_cast<long>(modified.tv_nsec)};
 }
 
 bool FileWatch::Poll(Clock::time_point now) {

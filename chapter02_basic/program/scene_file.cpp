@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <optional>
@@ -260,7 +261,7 @@ std::size_t SignificantDigits(std::string_view text) {
 }
 
 // A decimal number: optional sign, digits with an optional fraction, an
-// optional exponent; read to the nearest double by std::from_chars. Its text, which
+// optional exponent; read to the nearest double by std::strtod. Its text, which
 // ScenePlaces keeps, is the exact value (DecimalsOf).
 Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
     SkipSpace();
@@ -313,12 +314,14 @@ Number Parser::ReadNumber(std::string_view name, bool x_may_follow) {
                     " significant digits; a number here has at most " +
                     std::to_string(kMaxSignificantDigits) +
                     ", enough for any double exactly (exact arithmetic slows with every digit)");
-    const std::string_view digits_text = text[0] == '+' ? text.substr(1) : text;
-    double value = 0;
-    const auto [end, ec] =
-        std::from_chars(digits_text.data(), digits_text.data() + digits_text.size(), value);
+    // strtod, correctly rounded, in the "C" locale the program never leaves (libc++ 14 has
+    // no floating-point from_chars); the text is a decimal, the lexer saw to that.
+    const std::string digits_text(text[0] == '+' ? text.substr(1) : text);
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(digits_text.c_str(), &end);
     const double magnitude = std::fabs(value);
-    if (ec == std::errc::result_out_of_range || end != digits_text.data() + digits_text.size() ||
+    if (errno == ERANGE || end != digits_text.c_str() + digits_text.size() ||
         (value != 0 && (magnitude < kMinMagnitude || magnitude > kMaxMagnitude)))
         Fail(p, Quote(text) + " is out of range: a number must be 0 or of magnitude 1e-30 to 1e30");
     i_ = j;

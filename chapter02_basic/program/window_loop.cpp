@@ -144,6 +144,8 @@ class WindowLoop {
         strip_.times = !options.no_times;
         if (options.scene_path)
             watch_.emplace(*options.scene_path);
+        if (!window_.Note().empty())
+            std::cerr << "chapter02_basic: note: " << window_.Note() << std::endl;
     }
     ~WindowLoop() { StopRender(); }
 

@@ -15,12 +15,13 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include <gmpxx.h>
 #include <utility>
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -212,11 +213,13 @@ std::string WriteScene(const std::string& name, const std::string& text) {
     return file;
 }
 
-// The double from_chars reads a text as.
-double FromChars(const std::string& text) {
-    double v = 0;
-    std::from_chars(text.data(), text.data() + text.size(), v);
-    return v;
+// The double the scene parser reads a text as.
+double Parsed(const std::string& text) {
+    return ParseScene("viewport_size = 1 x 1\nprojection_plane_d = 1\nsphere { center = (" + text +
+                          ", 0, 3) radius = 1 color = (1, 2, 3) }\n",
+                      "t.scene")
+        .spheres[0]
+        .center.x;
 }
 
 } // namespace
@@ -241,7 +244,7 @@ TEST_CASE("decimal: a number's text is its value exactly, digits times a power o
     CHECK(mpq_class(0.1) != Rational(*ParseDecimal("0.1")));
 }
 
-TEST_CASE("decimal: the nearest double of a decimal is what std::from_chars reads") {
+TEST_CASE("decimal: the nearest double of a decimal is what the parser reads") {
     std::mt19937_64 rng(20261216);
     std::vector<std::string> texts = {
         "0.1", "0.3", "1e-30", "1e30", "9007199254740993", "9007199254740995",
@@ -256,7 +259,11 @@ TEST_CASE("decimal: the nearest double of a decimal is what std::from_chars read
     }
     for (const std::string& text : texts) {
         CAPTURE(text);
-        CHECK(NearestDouble(Rational(*ParseDecimal(text))) == FromChars(text));
+        const double nearest = NearestDouble(Rational(*ParseDecimal(text)));
+        if (nearest != 0 &&
+            (std::fabs(nearest) < kMinMagnitude || std::fabs(nearest) > kMaxMagnitude))
+            continue; // the parser refuses it (range checked elsewhere)
+        CHECK(nearest == Parsed(text));
     }
 }
 

@@ -93,7 +93,9 @@ if [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null; then
     "$bin" --size 64x64 -o limited/want.ppm
     for n in 1 3; do
         status=0
-        (cd limited && setpriv --reuid=65534 --regid=65534 --clear-groups prlimit --nproc=$n \
+        # (LeakSanitizer's exit check needs a thread of its own: off here.)
+        (cd limited && ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" setpriv --reuid=65534 \
+            --regid=65534 --clear-groups prlimit --nproc=$n \
             ./chapter02_basic --threads 8 --size 64x64 -o got$n.ppm 2>err$n.txt) || status=$?
         [ "$status" = 0 ] || fail "thread limit $n: exit $status: $(cat limited/err$n.txt)"
         case $n in 1) on="this thread alone" started=0 ;; 3) on="2 threads" started=2 ;; esac

@@ -145,6 +145,21 @@ xdotool key Escape
 wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
 
+# Without a font the window still opens, with the picture alone and a one-line note.
+"$bin" --size 64x64 -o small64.png
+CGFS_FONT=/no/such/font.ttf "$bin" --size 64x64 >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window)
+wait_for_canvas "$wid" 64x64 small64.png
+eval "$(xdotool getwindowgeometry --shell "$wid")"
+[ "$WIDTH" = 64 ] && [ "$HEIGHT" = 64 ] || fail "the fontless window is ${WIDTH}x${HEIGHT}, not 64x64"
+grep -qx "chapter02_basic: note: no monospace font for the strip (tried /no/such/font.ttf; CGFS_FONT=FILE.ttf names one): the window shows the picture alone" err.txt ||
+    fail "no font: $(cat err.txt)"
+xdotool windowfocus --sync "$wid"
+xdotool key q
+wait_exit "$pid" || fail "Q: exit status $?"
+echo "without a font the window opens 64x64, the picture alone, and says why"
+
 # A canvas larger than the screen opens reduced to fit it, title and strip on the screen.
 "$bin" --size 1920x1080 --view viewport >out.txt 2>err.txt &
 pid=$!
