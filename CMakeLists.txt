@@ -13,6 +13,7 @@ option(CGFS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(CGFS_TSAN "Build with ThreadSanitizer (the threaded tests)" OFF)
 option(CGFS_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 option(CGFS_TESTS "Build the tests" ON)
+option(CGFS_WINDOW "Build the window (SDL2, SDL2_ttf); without it, -o only" ON)
 
 # One IEEE operation per operation of the listings: no fused multiply-add.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
@@ -36,10 +37,12 @@ function(cgfs_require found what debian fedora homebrew)
 endfunction()
 find_package(glm QUIET)
 cgfs_require(glm_FOUND "GLM" libglm-dev glm-devel glm)
-find_package(SDL2 QUIET)
-cgfs_require(SDL2_FOUND "SDL2" libsdl2-dev SDL2-devel sdl2)
-find_package(SDL2_ttf QUIET) # the window's status strip
-cgfs_require(SDL2_ttf_FOUND "SDL2_ttf" libsdl2-ttf-dev SDL2_ttf-devel sdl2_ttf)
+if(CGFS_WINDOW)
+  find_package(SDL2 QUIET)
+  cgfs_require(SDL2_FOUND "SDL2" libsdl2-dev SDL2-devel sdl2)
+  find_package(SDL2_ttf QUIET) # the window's status strip
+  cgfs_require(SDL2_ttf_FOUND "SDL2_ttf" libsdl2-ttf-dev SDL2_ttf-devel sdl2_ttf)
+endif()
 find_package(PkgConfig QUIET)
 cgfs_require(PKG_CONFIG_FOUND "pkg-config" pkg-config pkgconf pkg-config)
 find_package(PNG QUIET) # libpng writes PNGs row by row
@@ -48,6 +51,21 @@ cgfs_require(PNG_FOUND "libpng" libpng-dev libpng-devel libpng)
 # libgmpxx, whose stream operators (unused here) are built for one C++ library.
 pkg_check_modules(gmp QUIET IMPORTED_TARGET gmp)
 cgfs_require(gmp_FOUND "GMP" libgmp-dev gmp-devel gmp)
+
+# How a test runs a built program: the program itself, or, cross-built, a script that runs it
+# in the emulator (tests/CMakeLists.txt, bench/CMakeLists.txt).
+function(cgfs_runnable target out)
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(script ${CMAKE_BINARY_DIR}/emulated/${target})
+    file(GENERATE OUTPUT ${script}
+      CONTENT "#!/bin/sh\nexec ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:${target}> \"$@\"\n"
+      FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ
+        WORLD_EXECUTE)
+    set(${out} ${script} PARENT_SCOPE)
+  else()
+    set(${out} $<TARGET_FILE:${target}> PARENT_SCOPE)
+  endif()
+endfunction()
 
 add_subdirectory(common)
 add_subdirectory(chapter02_basic)

@@ -31,7 +31,7 @@ target_compile_definitions(performance PRIVATE
 # (not under ThreadSanitizer, which builds only the threaded tests);
 # a tiny full run writes the page and its error maps.
 if(CGFS_BUILD_TESTS AND NOT CGFS_TSAN)
-  set(study $<TARGET_FILE:accuracy_study>)
+  cgfs_runnable(accuracy_study study)
   add_test(NAME accuracy_study_bad_option
     COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^accuracy_study: error: unknown option '--bogus'$\"" ${study})
   add_test(NAME accuracy_study_even_reps
@@ -41,9 +41,15 @@ if(CGFS_BUILD_TESTS AND NOT CGFS_TSAN)
   add_test(NAME accuracy_study_writes_docs
     COMMAND sh -c "d=$(mktemp -d) && \"$0\" --reps 1 --size 8 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## Conclusions' \"$d/accuracy.md\" && [ -s \"$d/images/error_tiny_sphere_double-book.png\" ]; s=$?; rm -rf \"$d\"; exit $s" ${study})
   set_tests_properties(accuracy_study_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
-  set(performance $<TARGET_FILE:performance>)
+  cgfs_runnable(performance performance)
   add_test(NAME performance_bad_option
     COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^performance: error: unknown option '--bogus'$\"" ${performance})
+  # Both run the program whole, which only the emulator can start when cross-built.
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    message(STATUS "Not run under the emulator: performance_writes_docs and "
+      "performance_disturbed_run (they start the program, an arm64 binary, themselves)")
+    return()
+  endif()
   add_test(NAME performance_writes_docs
     COMMAND sh -c "d=$(mktemp -d) && \"$0\" --quick --reps 1 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## The images are the same' \"$d/performance.md\" && grep -q '<svg' \"$d/images/perf_pixels.svg\"; s=$?; rm -rf \"$d\"; exit $s" ${performance})
   set_tests_properties(performance_writes_docs PROPERTIES LABELS slow TIMEOUT 300)

@@ -4,6 +4,9 @@ target_include_directories(cgfs_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgfs_common PRIVATE PNG::PNG)
 
 # ...and the window, kept apart so tests and the fuzzer need no display library.
+if(NOT CGFS_WINDOW)
+  return()
+endif()
 add_library(cgfs_window STATIC window.cpp)
 target_link_libraries(cgfs_window PUBLIC cgfs_common PRIVATE SDL2::SDL2 SDL2_ttf::SDL2_ttf)
 # The strip's font, looked for at run time (window.cpp); one found here is tried first.

@@ -56,15 +56,20 @@ target_compile_definitions(chapter02_tests PRIVATE
 doctest_discover_tests(chapter02_tests ADD_LABELS 1)
 
 # The real binary (with --no-memory under the sanitizers, whose shadow memory
-# would fail the scaled peak-memory checks).
-set(program_args $<TARGET_FILE:chapter02_basic>)
-if(CGFS_SANITIZE)
+# would fail the scaled peak-memory checks). Cross-built, a script runs it in the emulator,
+# and --no-memory too: the limits would bind the emulator's own memory.
+cgfs_runnable(chapter02_basic program_args)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(APPEND program_args --no-memory --emulated)
+elseif(CGFS_SANITIZE)
   list(APPEND program_args --no-memory)
 endif()
 
 # The real binary in a real X server: the window must show the canvas.
-add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/window_test.sh ${program_args})
-set_tests_properties(window PROPERTIES TIMEOUT 180)
+if(CGFS_WINDOW)
+  add_test(NAME window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/window_test.sh ${program_args})
+  set_tests_properties(window PROPERTIES TIMEOUT 180)
+endif()
 if(CGFS_SANITIZE)
   # SDL's X11, GL and D-Bus libraries keep allocations until exit that LeakSanitizer
   # sees through frames it cannot unwind; our own code's leaks are checked by the

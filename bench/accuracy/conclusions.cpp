@@ -228,9 +228,12 @@ void UseLongDouble(std::ostream& md, const Summaries& by) {
     const Summary& book = by.at("double/book");
     const Summary& lbook = by.at("long-double/book");
     const Summary& lstable = by.at("long-double/stable");
-    md << "- **long double** (x87, 64-bit significand) costs " << Times(lbook.cost)
-       << " (book) and " << Times(lstable.cost)
-       << " (stable): 11 more bits than double, paid for in x87 code. long-double/book is wrong "
+    constexpr int more =
+        std::numeric_limits<long double>::digits - std::numeric_limits<double>::digits;
+    md << "- **long double** (" << LongDoubleKind() << ") costs " << Times(lbook.cost)
+       << " (book) and " << Times(lstable.cost) << " (stable): " << more << " more bits than double"
+       << (std::numeric_limits<long double>::digits == 64 ? ", paid for in x87 code" : "")
+       << ". long-double/book is wrong "
           "on "
        << lbook.wrong_on.size() << (lbook.wrong_on.size() == 1 ? " scene, " : " scenes, ")
        << Join(lbook.wrong_on) << "; double/book on " << book.wrong_on.size();

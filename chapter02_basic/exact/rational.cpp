@@ -110,10 +110,26 @@ mpz_class LargestAtLeast(mpz_class lo, mpz_class hi, mpz_class g, AtLeast&& at_l
 
 } // namespace
 
-long double RoundToLongDouble(const ExactRoot& root, int* comparisons) {
-    constexpr int P = std::numeric_limits<long double>::digits;
-    static_assert(std::numeric_limits<long double>::radix == 2);
-    static_assert(P <= std::numeric_limits<unsigned long>::digits);
+namespace {
+
+// A whole number below 2^digits of T as a T, exactly, read 32 bits at a time (unsigned long
+// may be narrower than the significand: 32 bits on Windows, 64 against a quad's 113): each
+// partial value is a prefix of the number, so none rounds.
+template <typename T> T WholeValue(const mpz_class& n) {
+    T value = 0;
+    const long bits = static_cast<long>(mpz_sizeinbase(n.get_mpz_t(), 2));
+    for (long bit = (bits + 31) / 32 * 32 - 32; bit >= 0; bit -= 32) {
+        const mpz_class chunk = (n >> static_cast<mp_bitcnt_t>(bit)) & 0xffffffffUL;
+        value = value * T(4294967296.0) + static_cast<T>(chunk.get_ui());
+    }
+    return value;
+}
+
+} // namespace
+
+template <typename T> T RoundRoot(const ExactRoot& root, int* comparisons) {
+    constexpr int P = std::numeric_limits<T>::digits;
+    static_assert(std::numeric_limits<T>::radix == 2);
     int count = 0;
     // sign(t 2^k - n) = sign((beta 2^k - n a) + s sqrt(disc 4^k)), as a > 0: exact.
     auto sign_t2k_minus = [&](long k, const mpz_class& n) {
@@ -158,8 +174,12 @@ long double RoundToLongDouble(const ExactRoot& root, int* comparisons) {
         kept >>= 1; // rounded up to 2^P, which is even
         ++result_exponent;
     }
-    return std::ldexp(static_cast<long double>(kept.get_ui()), static_cast<int>(result_exponent));
+    return std::ldexp(WholeValue<T>(kept), static_cast<int>(result_exponent));
 }
+
+template float RoundRoot<float>(const ExactRoot&, int*);
+template double RoundRoot<double>(const ExactRoot&, int*);
+template long double RoundRoot<long double>(const ExactRoot&, int*);
 
 mpq_class Rational(const Decimal& decimal) {
     if (decimal.significand.empty())
@@ -192,7 +212,6 @@ double NearestDouble(const mpq_class& q) {
 
 long double NearestLongDouble(const mpq_class& q) {
     constexpr int P = std::numeric_limits<long double>::digits;
-    static_assert(P <= std::numeric_limits<unsigned long>::digits);
     if (sgn(q) == 0)
         return 0;
     const mpz_class n = abs(q.get_num()), d = q.get_den();
@@ -217,8 +236,7 @@ long double NearestLongDouble(const mpq_class& q) {
     }
     if (mpz_sizeinbase(m.get_mpz_t(), 2) > static_cast<std::size_t>(P)) // rounded up to 2^P
         m >>= 1, --k;
-    const long double magnitude =
-        std::ldexp(static_cast<long double>(mpz_get_ui(m.get_mpz_t())), static_cast<int>(-k));
+    const long double magnitude = std::ldexp(WholeValue<long double>(m), static_cast<int>(-k));
     return sgn(q) < 0 ? -magnitude : magnitude;
 }
 

@@ -22,10 +22,19 @@ struct ExactRoot {
     int s = 0;
 };
 
-// t rounded to the nearest long double (ties to even), for a root t > 0 (a > 0). Exact
-// comparisons fix every bit of a guess made without cancellation; galloping and bisection
-// bound them (about five, never more than about 180), counted in *comparisons if given.
-long double RoundToLongDouble(const ExactRoot& root, int* comparisons = nullptr);
+// t rounded to the nearest T (ties to even), for a root t > 0 (a > 0) and T float, double or
+// long double of any width (its significand read from numeric_limits). Exact comparisons fix
+// every bit of a guess made without cancellation; galloping and bisection bound them (about
+// five, never more than about 180), counted in *comparisons if given.
+template <typename T> T RoundRoot(const ExactRoot& root, int* comparisons = nullptr);
+extern template float RoundRoot<float>(const ExactRoot&, int*);
+extern template double RoundRoot<double>(const ExactRoot&, int*);
+extern template long double RoundRoot<long double>(const ExactRoot&, int*);
+
+// The view's and the probe's rounding: RoundRoot in long double.
+inline long double RoundToLongDouble(const ExactRoot& root, int* comparisons = nullptr) {
+    return RoundRoot<long double>(root, comparisons);
+}
 
 // A decimal's value: its significand times or over a power of ten, exactly.
 mpq_class Rational(const Decimal& decimal);

@@ -275,4 +275,29 @@ is available, 2 for a bad command line or scene file.
 )";
 }
 
+// The command that writes what the window would have shown, for a machine without a display.
+std::string FileCommand(const Options& options) {
+    std::string command = "chapter02_basic";
+    if (options.scene_path) {
+        const std::string path = PrintableName(*options.scene_path);
+        const bool plain =
+            path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                   "0123456789._/-+") == std::string::npos;
+        command.append(" ").append(plain ? path : "'" + path + "'");
+    }
+    if (options.Cw != 600 || options.Ch != 600)
+        command.append(" --size ")
+            .append(std::to_string(options.Cw))
+            .append("x")
+            .append(std::to_string(options.Ch));
+    if (options.variant.precision != Precision::double_)
+        command.append(" --precision ").append(Name(options.variant.precision));
+    if (options.variant.quadratic != Quadratic::book &&
+        options.variant.precision != Precision::exact)
+        command.append(" --quadratic ").append(Name(options.variant.quadratic));
+    if (options.view != View::image)
+        command.append(" --view ").append(Name(options.view));
+    return command.append(" -o picture.png");
+}
+
 } // namespace cgfs

@@ -40,6 +40,10 @@ struct Options {
 };
 
 Options ParseCommandLine(const std::vector<std::string>& args);
+
+// The command that writes what the window would have shown, for a machine without a display:
+// "chapter02_basic SCENE --precision exact --view depth -o picture.png".
+std::string FileCommand(const Options& options);
 std::string Usage();
 
 } // namespace cgfs

@@ -33,6 +33,10 @@ std::string Name(Quadratic quadratic);
 // "double/book", ..., "exact".
 std::string Name(const Variant& variant);
 std::optional<Precision> ParsePrecision(const std::string& text);
+// What long double is on this machine, for the pages: "x87, 64-bit significand", "IEEE quad,
+// 113-bit significand", "double itself, 53-bit significand" (macOS, Windows), or "N-bit
+// significand".
+std::string LongDoubleKind();
 std::optional<Quadratic> ParseQuadratic(const std::string& text);
 
 // The one place that lists the formulas: f.template operator()<T, Formula>() for the

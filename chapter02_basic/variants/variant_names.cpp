@@ -1,6 +1,20 @@
 #include "chapter02_basic/variants/variant.h"
 
+#include <limits>
+
 namespace cgfs {
+
+std::string LongDoubleKind() {
+    constexpr int digits = std::numeric_limits<long double>::digits;
+    const std::string bits = std::to_string(digits) + "-bit significand";
+    if (digits == std::numeric_limits<double>::digits)
+        return "double itself, " + bits;
+    if (digits == 64)
+        return "x87, " + bits;
+    if (digits == 113)
+        return "IEEE quad, " + bits;
+    return bits;
+}
 
 std::string Name(Precision precision) {
     switch (precision) {

@@ -7,6 +7,8 @@
 #include "chapter02_basic/intersect_ray_sphere.h"
 #include "chapter02_basic/variants/variant.h"
 
+#include "tests/exact_value.h"
+
 #include <doctest/doctest.h>
 #include <gmpxx.h>
 
@@ -26,16 +28,7 @@ template <typename T> constexpr double kU = std::numeric_limits<T>::epsilon() / 
 
 // The exact value of a float, double or long double.
 template <typename T> mpq_class Exact(T v) {
-    if (v == 0)
-        return 0;
-    int e;
-    const long double m = std::frexp(std::fabs(static_cast<long double>(v)), &e); // [1/2, 1)
-    mpq_class q{mpz_class(static_cast<unsigned long>(std::ldexp(m, 64)))};
-    if (e >= 64)
-        mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), e - 64);
-    else
-        mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), 64 - e);
-    return v < 0 ? mpq_class(-q) : q;
+    return ExactValue(v);
 }
 
 mpq_class Abs(const mpq_class& q) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -46,6 +47,7 @@ struct Page {
     std::vector<Section> sections;                                   // "### scene, N x N" tables
     std::map<std::string, std::map<std::string, Count>> at_a_glance; // scene -> variant -> count
     std::map<std::string, std::map<std::string, Split>> split;       // scene -> variant -> split
+    int long_double_digits = 0; // the long double the page was measured with ("N-bit")
 };
 
 std::vector<std::string> Cells(const std::string& row) {
@@ -128,6 +130,12 @@ Page ParsePage() {
         number++;
         if (line.rfind("## ", 0) == 0)
             in_split = line == "## Input rounding and arithmetic, at a glance";
+        if (line.rfind("- **long double** (", 0) == 0) {
+            const std::size_t bit = line.find("-bit significand");
+            REQUIRE(bit != std::string::npos);
+            const std::size_t digits = line.find_last_not_of("0123456789", bit - 1) + 1;
+            page.long_double_digits = std::stoi(line.substr(digits, bit - digits));
+        }
         if (const auto heading = Heading(line)) {
             page.sections.push_back({heading->first, heading->second, {}});
         } else if (line.rfind("| scene |", 0) == 0) {
@@ -225,6 +233,7 @@ TEST_SUITE("slow") {
     TEST_CASE("docs/accuracy.md: every pixel count is what the code renders now") {
         const Page page = ParsePage();
         REQUIRE(!page.sections.empty());
+        REQUIRE(page.long_double_digits > 0); // the page says which long double it measured
         for (const Section& section : page.sections) {
             CAPTURE(section.scene);
             CAPTURE(section.size);
@@ -240,6 +249,15 @@ TEST_SUITE("slow") {
                 CAPTURE(Name(variant));
                 const auto row = section.counts.find(Name(variant));
                 REQUIRE(row != section.counts.end());
+                // Another long double renders other pixels: its rows hold where it was measured.
+                if (variant.precision == Precision::long_double &&
+                    page.long_double_digits != std::numeric_limits<long double>::digits) {
+                    MESSAGE("long double here has a " << std::numeric_limits<long double>::digits
+                                                      << "-bit significand, the page's "
+                                                      << page.long_double_digits
+                                                      << ": its long-double rows are not checked");
+                    continue;
+                }
                 CAPTURE(row->second.line);
                 std::optional<long> now, input;
                 if (!CheckRange(variant, scene)) {

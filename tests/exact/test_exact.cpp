@@ -12,6 +12,8 @@
 #include "chapter02_basic/render.h"
 #include "common/image_file.h"
 
+#include "tests/exact_value.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -176,14 +178,41 @@ TEST_CASE("exact: t rounded to the nearest long double") {
     CHECK(RoundToLongDouble(root(0, 1, 2, 1)) == std::sqrt(2.0L));
     CHECK(RoundToLongDouble(root(0, 1, 8, 1)) == 2 * std::sqrt(2.0L));
     CHECK(RoundToLongDouble(root(5, -1, 16, 1)) == 1); // sqrt(disc) rational: 5 - 4
-    // Halfway cases, 64-bit significand: ties go to even, a hair above goes up.
-    const mpq_class ulp1(1, mpz_class(1) << 63); // ulp of [1, 2)
+    // Halfway cases, for long double's significand of p bits: ties go to even, a hair above
+    // goes up.
+    const int p = std::numeric_limits<long double>::digits;
+    const mpq_class ulp1(1, mpz_class(1) << (p - 1)); // ulp of [1, 2)
     CHECK(RoundToLongDouble(root(1 + ulp1 / 2, 1, 0, 1)) == 1);
-    CHECK(RoundToLongDouble(root(1 + 3 * ulp1 / 2, 1, 0, 1)) == 1 + 2 * std::ldexp(one, -63));
+    CHECK(RoundToLongDouble(root(1 + 3 * ulp1 / 2, 1, 0, 1)) == 1 + 2 * std::ldexp(one, 1 - p));
     CHECK(RoundToLongDouble(root(1 + ulp1 / 2, 1, mpq_class(1, mpz_class(1) << 300), 1)) ==
-          1 + std::ldexp(one, -63));
+          1 + std::ldexp(one, 1 - p));
     CHECK(RoundToLongDouble(root(2 - ulp1 / 4, 1, 0, 1)) == 2); // rounds up across a binade
     CHECK(RoundToLongDouble(root(mpq_class(mpz_class(1) << 200), 1, 0, 1)) == std::ldexp(one, 200));
+}
+
+// For each width: float (24 bits), double (53, which long double is on macOS and Windows) and
+// long double (64 bits on x87, 113 on a quad).
+TEST_CASE_TEMPLATE("exact: a root rounded to the nearest float, double or long double", T, float,
+                   double, long double) {
+    auto root = [](mpq_class beta, int s, mpq_class disc, mpq_class a) {
+        return ExactRoot{std::move(a), std::move(beta), std::move(disc), s};
+    };
+    const T one = 1;
+    // IEEE division and sqrt round correctly in every width: the references.
+    CHECK(RoundRoot<T>(root(468, 1, 0, 169)) == T(468) / T(169));
+    CHECK(RoundRoot<T>(root(0, 1, 2, 1)) == std::sqrt(T(2)));
+    CHECK(RoundRoot<T>(root(1, 1, 0, 3)) == one / T(3));
+    // Halfway between 1 and its successor: to even (1); a hair above: up.
+    const int p = std::numeric_limits<T>::digits;
+    const mpq_class ulp1(1, mpz_class(1) << (p - 1));
+    CHECK(RoundRoot<T>(root(1 + ulp1 / 2, 1, 0, 1)) == 1);
+    CHECK(RoundRoot<T>(root(1 + ulp1 / 2, 1, mpq_class(1, mpz_class(1) << 300), 1)) ==
+          std::nextafter(one, T(2)));
+    CHECK(RoundRoot<T>(root(1 + 3 * ulp1 / 2, 1, 0, 1)) == 1 + 2 * std::ldexp(one, 1 - p));
+    // The largest significand, every bit set, and its exact value back.
+    const T most = std::nextafter(T(2), T(0)) * T(1024);
+    CHECK(RoundRoot<T>(root(ExactValue(most), 1, 0, 1)) == most);
+    CHECK(ExactValue(most) == (mpq_class((mpz_class(1) << p) - 1) * 2048) / (mpz_class(1) << p));
 }
 
 TEST_CASE("exact: TraceRayExact's t is the true root rounded to nearest, its sphere the image's") {
@@ -192,10 +221,7 @@ TEST_CASE("exact: TraceRayExact's t is the true root rounded to nearest, its sph
     const Scene scene = Figure2_10Scene();
     Canvas canvas(600, 600);
     RenderExact(scene, canvas);
-    auto rational = [](long double v) -> mpq_class { // a 64-bit significand is two doubles exactly
-        const double high = static_cast<double>(v);
-        return mpq_class(high) + mpq_class(static_cast<double>(v - high));
-    };
+    auto rational = [](long double v) { return ExactValue(v); };
     int hits = 0;
     for (int x = -300; x < 300; x += 23)
         for (int y = -300; y < 300; y += 19) {

@@ -15,6 +15,8 @@
 #include "chapter02_basic/variants/variant.h"
 #include "tests/fresh_folder.h"
 
+#include "tests/exact_value.h"
+
 #include <doctest/doctest.h>
 
 #include <gmpxx.h>
@@ -62,17 +64,9 @@ std::string SceneText(double M, double m) {
     return s.str();
 }
 
-// A long double as a rational, exactly: its 64-bit significand times a power of 2.
+// A long double as a rational, exactly, at any width.
 mpq_class Rational(long double v) {
-    int e = 0;
-    const long double f = std::frexp(std::fabs(v), &e); // |v| = f 2^e, f in [0.5, 1)
-    const auto significand = static_cast<std::uint64_t>(std::ldexp(f, 64));
-    mpq_class q(mpz_class(std::to_string(significand)));
-    if (e - 64 >= 0)
-        mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e - 64));
-    else
-        mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(64 - e));
-    return v < 0 ? mpq_class(-q) : q;
+    return ExactValue(v);
 }
 
 // E11's a, b, c for pixel (x, y) and one sphere, straight from the book, in rationals.
@@ -111,9 +105,7 @@ bool IsRoundedRoot(const ExactCoefficients& q, int s, long double t) {
     const bool brackets = s < 0
                               ? at_below >= 0 && at_above <= 0 && !(at_below == 0 && at_above == 0)
                               : at_below <= 0 && at_above >= 0 && !(at_below == 0 && at_above == 0);
-    int e = 0;
-    const auto even = (static_cast<std::uint64_t>(std::ldexp(std::frexp(t, &e), 64)) & 1) == 0;
-    return brackets && ((at_below != 0 && at_above != 0) || even);
+    return brackets && ((at_below != 0 && at_above != 0) || SignificandEven(t));
 }
 
 // The root by the book's formula E13 in 20000-bit floats, where cancellation costs nothing.

@@ -10,6 +10,8 @@
 
 #include "tests/written_scene.h"
 
+#include "tests/exact_value.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -41,10 +43,9 @@ Canvas Checked(View view, const WrittenScene& s, int Cw, int Ch, int threads = 1
     return fast;
 }
 
-// A long double as a rational, exactly: its double and what is left (at most 11 bits).
+// A long double as a rational, exactly, at any width.
 mpq_class Exactly(long double v) {
-    const double high = static_cast<double>(v);
-    return mpq_class(high) + mpq_class(static_cast<double>(v - high));
+    return ExactValue(v);
 }
 
 // How many of the pixels a sphere covers have a depth enclosure that misses the exact root,

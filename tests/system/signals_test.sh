@@ -10,6 +10,10 @@ set -euo pipefail
 bin=$(realpath "$1")
 memory=1
 [ "${2:-}" = --no-memory ] && memory=0
+# --emulated (after --no-memory): the program runs in qemu-user, where long double is a
+# software quad: a smaller "slow" render lasts as long.
+emulated=0
+[ "${3:-}" = --emulated ] && emulated=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -22,6 +26,7 @@ now_ms() { date +%s%3N; }
 # with a large write (8192 x 8192, 200 MB of PPM).
 big=(--size 16384x16384)
 slow=(--size 4096x4096 --precision long-double --quadratic stable)
+[ "$emulated" = 1 ] && slow=(--size 512x512 --precision long-double --quadratic stable)
 large=(--size 8192x8192)
 
 for sig in INT TERM HUP; do
@@ -87,7 +92,9 @@ done
 
 # A thread limit (RLIMIT_NPROC, which binds users other than root): a warning with the
 # system's reason, and the same image from the threads that could start.
-if [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null; then
+if [ "$emulated" = 1 ]; then
+    echo "SKIP thread limit: qemu-user starts threads of its own, which the limit refuses"
+elif [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null; then
     mkdir -m 777 limited
     cp "$bin" limited/chapter02_basic
     "$bin" --size 64x64 -o limited/want.ppm

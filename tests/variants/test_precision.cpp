@@ -341,8 +341,12 @@ TEST_CASE("RenderVariant: every variant renders Figure 2-11 but for exact tangen
                 CAPTURE(y);
                 CHECK(tangent);
             }
-        // long double rounds D = (+-1/3, -1/4, 1) just outside the red sphere.
-        CHECK(differing == (variant == Variant{Precision::long_double, Quadratic::stable} ? 4 : 0));
+        // x87's long double (a 64-bit significand) rounds D = (+-1/3, -1/4, 1) just outside the
+        // red sphere; a quad's (113 bits, arm64 Linux) is the exact image, a 53-bit one double's.
+        const long long_double_stable = std::numeric_limits<long double>::digits == 64 ? 4 : 0;
+        CHECK(differing == (variant == Variant{Precision::long_double, Quadratic::stable}
+                                ? long_double_stable
+                                : 0));
     }
 }
 

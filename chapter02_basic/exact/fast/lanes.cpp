@@ -56,6 +56,7 @@ void TraceLanes(int width, const FilterArrays& spheres, const int* candidates, i
     if (width == 4)
         return TraceLanesAvx2(spheres, candidates, count, Dx, Dy, d, chosen);
 #endif
+    (void)width; // only 2 lanes where no wider kernel is built
     TraceLanes128(spheres, candidates, count, Dx, Dy, d, chosen);
 }
 
