@@ -115,7 +115,7 @@ for shown in "$window_ms" "$title_ms"; do
 done
 echo "the window's render time ($window_ms ms, title $title_ms) is -o --time's ($file_ms ms) within 3x + 3 ms"
 
-xdotool key q
+xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q: exit status $?"
 echo "Q quits with status 0"
 
@@ -141,7 +141,7 @@ sed -n '/^variant /,/^color /p' out.txt >clicked_small.txt
 diff probe_small.txt clicked_small.txt >/dev/null || fail "the scaled click printed: $(cat clicked_small.txt)"
 echo "resized to 600x320, the canvas shows at factor 3, and a click at (151, 85) probes (0, 0)"
 xdotool windowfocus --sync "$wid"
-xdotool key Escape
+xdotool key Escape || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Esc: exit status $?"
 echo "Esc quits with status 0"
 
@@ -156,7 +156,7 @@ eval "$(xdotool getwindowgeometry --shell "$wid")"
 grep -qx "chapter02_basic: note: no monospace font for the strip (tried /no/such/font.ttf; CGFS_FONT=FILE.ttf names one): the window shows the picture alone" err.txt ||
     fail "no font: $(cat err.txt)"
 xdotool windowfocus --sync "$wid"
-xdotool key q
+xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q: exit status $?"
 echo "without a font the window opens 64x64, the picture alone, and says why"
 
@@ -169,7 +169,7 @@ eval "$(xdotool getwindowgeometry --shell "$wid")"
     fail "the 1920x1080 canvas's window is ${WIDTH}x${HEIGHT} at ($X, $Y), off a 1280x1024 screen"
 echo "a 1920x1080 canvas opens as a ${WIDTH}x${HEIGHT} window at ($X, $Y), on the screen"
 xdotool windowfocus --sync "$wid"
-xdotool key q
+xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q: exit status $?"
 
 # Peak memory, scaled: the window may hold at most 2.5 GB at 16384 x 16384, so
@@ -202,7 +202,7 @@ xdotool windowfocus --sync "$wid"
 xdotool key v v v v
 sleep 0.3
 start=$(date +%s%3N)
-xdotool key q
+xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q during a heavy render: exit status $?"
 elapsed=$(($(date +%s%3N) - start))
 [ "$elapsed" -lt 600 ] || fail "Q during a heavy render took $elapsed ms"
@@ -249,7 +249,7 @@ pid=$!
 wid=$(find_window)
 xdotool windowactivate --sync "$wid" 2>/dev/null || xdotool windowfocus --sync "$wid"
 sleep 0.5
-xdotool key alt+F4
+xdotool key alt+F4 || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "closing the window: exit status $?"
 echo "closing the window quits with status 0"
 kill "$wm"
@@ -286,7 +286,7 @@ press p long_double_stable.png long-double/stable
 press p exact.png exact
 press p double_stable.png double/stable # float cannot hold the scene: skipped
 press f double_book.png double/book
-xdotool key q
+xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q: exit status $?"
 
 # The scene reloads as it is edited: in place, by rename, a broken edit and its fix.
@@ -328,7 +328,7 @@ sleep 0.5
 version 0.5 "90, 90, 90" >live.scene
 sleep 0.5
 kill -0 "$pid" || fail "the window quit when its scene file was deleted"
-xdotool key q
+xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q: exit status $?"
 INSIDE
 
