@@ -90,7 +90,7 @@ class WorkerPool {
         return static_cast<int>(threads_.size());
     }
 
-    // Why the last thread that could not start did not, or empty.
+    // Why a thread could not start, the first time one did not; empty while all did.
     std::string Shortfall() {
         const std::lock_guard<std::mutex> lock(mutex_);
         return shortfall_;
