@@ -17,7 +17,7 @@ using namespace cgfs;
 
 namespace {
 
-const Color kRed{255, 0, 0}, kBlack{};
+const Color kRed{255, 0, 0};
 
 // The one screen pixel a PutPixel(x, y) painted, or (-1, -1) when none was.
 std::pair<int, int> PaintedPixel(int Cw, int Ch, int x, int y) {
