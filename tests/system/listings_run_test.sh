@@ -49,7 +49,7 @@ check_paths() {
         source "$1"
         "$2" >/dev/null 2>&1 &
         pid=$!
-        wid=$(find_window)
+        wid=$(find_window "$pid")
         wait_for_canvas "$wid" 600x600 "$3"
         kill "$pid"; wait "$pid" || true' _ "$here/window_lib.sh" "$bin" "step${step}_t1.png"
     echo "$what: -o on 1, 2 and 3 threads, --view image and the window all show it"

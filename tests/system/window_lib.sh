@@ -2,11 +2,13 @@
 # chapter02_basic window in an X server and reading its canvas back.
 fail() { echo "FAIL: $*"; exit 1; }
 
-# The window's id, once it exists.
+# The window of process pid, once it exists. By the process, not only the title: the
+# window of a program that just quit can outlive it for a moment.
 find_window() {
-    local wid
-    wid=$(timeout 20 xdotool search --sync --name "Chapter 2: Basic Raytracing" | head -1)
-    [ -n "$wid" ] || fail "no window titled 'Chapter 2: Basic Raytracing'"
+    local pid=$1 wid
+    wid=$(timeout 20 xdotool search --sync --all --pid "$pid" --name "Chapter 2: Basic Raytracing" |
+        head -1)
+    [ -n "$wid" ] || fail "no window titled 'Chapter 2: Basic Raytracing' for process $pid"
     echo "$wid"
 }
 

@@ -24,7 +24,7 @@ openbox >/dev/null 2>&1 &
 sleep 1
 "$bin" --no-times "$@" >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 # Canvas pixel (x, y) is screen pixel (floor(Cw/2) + x, ceil(Ch/2) - 1 - y); the canvas is
 # the window's top-left, and its size is the --size given (600x600 by default).
 Cw=600 Ch=600

@@ -33,8 +33,10 @@ for env in "env -u DISPLAY -u WAYLAND_DISPLAY" "env SDL_VIDEODRIVER=dummy"; do
 done
 
 cat >inside.sh <<'INSIDE'
-set -euo pipefail
+set -Eeuo pipefail
 source "$1"
+# A command that fails outside a check ends the test: say which.
+trap 'echo "FAIL: line $LINENO: $BASH_COMMAND"' ERR
 bin=$2 scene=$3 memory=$4 heavy=$5
 
 title_has() {
@@ -48,7 +50,7 @@ title_has() {
 
 "$bin" >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 title_has "$wid" "Chapter 2: Basic Raytracing | double/book | image | Figure 2-10 | "
 eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$WIDTH" = 600 ] && [ "$HEIGHT" = 740 ] || fail "window is ${WIDTH}x${HEIGHT}, not 600x740"
@@ -123,7 +125,7 @@ echo "Q quits with status 0"
 "$bin" --size 101x57 -o small.png
 "$bin" --size 101x57 >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$WIDTH" = 600 ] && [ "$HEIGHT" = 197 ] || fail "window is ${WIDTH}x${HEIGHT}, not 600x197"
 wait_for_canvas "$wid" 101x57 small.png
@@ -149,7 +151,7 @@ echo "Esc quits with status 0"
 "$bin" --size 64x64 -o small64.png
 CGFS_FONT=/no/such/font.ttf "$bin" --size 64x64 >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 wait_for_canvas "$wid" 64x64 small64.png
 eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$WIDTH" = 64 ] && [ "$HEIGHT" = 64 ] || fail "the fontless window is ${WIDTH}x${HEIGHT}, not 64x64"
@@ -163,7 +165,7 @@ echo "without a font the window opens 64x64, the picture alone, and says why"
 # A canvas larger than the screen opens reduced to fit it, title and strip on the screen.
 "$bin" --size 1920x1080 --view viewport >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 eval "$(xdotool getwindowgeometry --shell "$wid")"
 [ "$X" -ge 0 ] && [ "$Y" -ge 0 ] && [ $((X + WIDTH)) -le 1280 ] && [ $((Y + HEIGHT)) -le 1024 ] ||
     fail "the 1920x1080 canvas's window is ${WIDTH}x${HEIGHT} at ($X, $Y), off a 1280x1024 screen"
@@ -177,10 +179,10 @@ wait_exit "$pid" || fail "Q: exit status $?"
 if [ "$memory" = 1 ]; then
     /usr/bin/time -f %M -o rss.txt "$bin" --size 4096x4096 >out.txt 2>err.txt &
     for _ in $(seq 100); do grep -q "^rendered" out.txt && break; sleep 0.1; done
-    # The window found may still be the one before, going away (BadWindow): find it again.
+    pid=$(pgrep -P $!) # the program, not /usr/bin/time
     # (The window quits before xdotool's key release reaches it: that one may fail.)
     for _ in $(seq 20); do
-        wid=$(find_window)
+        wid=$(find_window "$pid")
         xdotool windowfocus --sync "$wid" 2>/dev/null || true
         xdotool key --window "$wid" q 2>/dev/null && break
         [ -s rss.txt ] && break
@@ -196,7 +198,7 @@ fi
 # the window quits at once, and V presses meanwhile do not queue renders.
 "$bin" "$heavy" --precision long-double --threads 1 >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 sleep 0.5
 xdotool windowfocus --sync "$wid"
 xdotool key v v v v
@@ -211,7 +213,7 @@ echo "Q during a heavy render quits in $elapsed ms (xdotool's own time included)
 # Signals: SIGTERM while the window is busy rendering, SIGINT while it waits.
 "$bin" --size 6000x6000 --precision long-double --quadratic stable >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 sleep 0.5
 kill -TERM "$pid"
 status=0
@@ -221,7 +223,7 @@ wait "$pid" || status=$?
 [ "$status" = 143 ] || fail "SIGTERM: exit $status, not 143"
 "$bin" --size 64x64 >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 sleep 0.3
 kill -INT "$pid"
 for _ in $(seq 5); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
@@ -231,7 +233,7 @@ echo "SIGTERM quits a busy window, SIGINT an idle one, at once"
 # The display connection lost mid-render (Xlib then exits): the render stops too.
 "$bin" --size 6000x6000 --precision long-double --quadratic stable >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 sleep 0.5
 xdotool windowkill "$wid"
 for _ in $(seq 10); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
@@ -246,7 +248,7 @@ wm=$!
 sleep 1
 "$bin" --size 64x64 >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 xdotool windowactivate --sync "$wid" 2>/dev/null || xdotool windowfocus --sync "$wid"
 sleep 0.5
 xdotool key alt+F4 || true # the window may be gone before the key is released
@@ -275,9 +277,9 @@ press() {
     echo "$1 switched to $3 and the window shows its render"
 }
 
-render >out.txt 2>err.txt &
+"$bin" "$scene" --size $size >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 wait_for_canvas "$wid" $size double_book.png
 title_has "$wid" "| double/book |"
 xdotool windowfocus --sync "$wid"
@@ -297,7 +299,7 @@ version 0 "255, 0, 0" >live.scene
 "$bin" live.scene --size 120x90 -o v1.png
 "$bin" live.scene --size 120x90 >out.txt 2>err.txt &
 pid=$!
-wid=$(find_window)
+wid=$(find_window "$pid")
 wait_for_canvas "$wid" 120x90 v1.png
 version 1 "0, 0, 255" >v2.scene
 "$bin" v2.scene --size 120x90 -o v2.png
