@@ -1,5 +1,7 @@
 #include "bench/bench_common.h"
 
+#include "common/system/machine.h"
+
 #include <fstream>
 
 namespace cgfs {
@@ -39,19 +41,9 @@ void WriteText(const fs::path& path, const std::string& text) {
 
 Machine ThisMachine() {
     Machine machine;
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpuinfo, line)) {
-        if (line.rfind("processor", 0) == 0)
-            machine.logical_cpus++;
-        if (machine.cpu.empty() && line.rfind("model name", 0) == 0) {
-            const std::size_t colon = line.find(':');
-            if (colon != std::string::npos)
-                machine.cpu = line.substr(line.find_first_not_of(' ', colon + 1));
-        }
-    }
-    if (machine.cpu.empty())
-        machine.cpu = "unknown (no model name in /proc/cpuinfo)";
+    const Processor processor = ThisProcessor();
+    machine.cpu = processor.name;
+    machine.logical_cpus = processor.logical_cpus;
 #if defined(__clang__)
     machine.compiler = "clang++ " __clang_version__;
 #elif defined(__GNUC__)

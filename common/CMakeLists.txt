@@ -1,7 +1,9 @@
+add_subdirectory(system)
+
 # What every chapter shares: canvas, color, image files (no SDL needed)...
 add_library(cgfs_common STATIC canvas.cpp image_file.cpp printable.cpp window_layout.cpp wrap.cpp)
 target_include_directories(cgfs_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cgfs_common PRIVATE PNG::PNG)
+target_link_libraries(cgfs_common PUBLIC cgfs_system PRIVATE PNG::PNG)
 
 # ...and the window, kept apart so tests and the fuzzer need no display library.
 if(NOT CGFS_WINDOW)

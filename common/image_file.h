@@ -3,9 +3,9 @@
 // reading a PNG back (for tests and the accuracy study).
 
 #include "common/canvas.h"
+#include "common/system/file_replace.h"
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 namespace cgfs {
@@ -15,51 +15,31 @@ enum class ImageFormat { png, ppm, svg };
 // By extension, case-insensitively: .png, .ppm or .svg; nothing for anything else.
 std::optional<ImageFormat> ImageFormatOf(const std::string& path);
 
-// A failure to write or read: what() holds the path and the system's reason.
-struct ImageFileError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// A failure to write or read an image file.
+using ImageFileError = FileError;
 
-// Whether an existing file that the user may not write is replaced: by default it is
-// refused, as the shell's `>` refuses it; `any` is --force.
-enum class Replace { writable, any };
-
-// An image file on its way to `path`. The constructor checks the destination (a FIFO,
-// device or folder is refused; a symlink is followed to its target; a write-protected file
-// is refused unless `replace` is `any`), opens the target's folder once and creates a hidden
-// temporary in it, so that an unwritable folder fails before any rendering. Write streams the
-// rows and syncs them to disk; Commit renames the temporary over the target within that
-// folder, even if the folder was moved meanwhile. A replaced file's permissions are kept,
-// without setuid, setgid or sticky bits, and its owner where the process may set it; a hard
-// link to the old file keeps the old image. Until Commit, the destination is untouched, and
-// the destructor removes the temporary.
+// An image file on its way to `path`, by ReplacingFile (common/system/file_replace.h): the
+// destination is checked and the temporary created before any rendering, Write streams the
+// rows and syncs them to disk, and Commit puts the image in place; until then the
+// destination is untouched.
 class ImageFileWriter {
   public:
     explicit ImageFileWriter(const std::string& path, Replace replace = Replace::writable);
-    ~ImageFileWriter();
-    ImageFileWriter(const ImageFileWriter&) = delete;
-    ImageFileWriter& operator=(const ImageFileWriter&) = delete;
 
     void Write(const Canvas& canvas);        // a .png or .ppm
     void WriteText(const std::string& text); // a .svg
     void Commit();
 
   private:
-    void Discard() noexcept;
-
-    std::string path_, name_, temporary_; // temporary_ and name_ within folder_
+    std::string path_; // as messages print it
     ImageFormat format_;
-    int folder_ = -1, fd_ = -1;
+    ReplacingFile file_;
 };
 
 // ImageFileWriter's three steps at once.
 void WriteImage(const std::string& path, const Canvas& canvas, Replace replace = Replace::writable);
 void WriteVectorImage(const std::string& path, const std::string& svg,
                       Replace replace = Replace::writable);
-
-// Removes the temporary of the ImageFileWriter in flight, if any; safe to call
-// from a signal handler (it only calls unlink).
-void RemoveTemporaryImageFile() noexcept;
 
 // Encoded bytes, without touching the file system.
 std::string EncodeImage(ImageFormat format, const Canvas& canvas);

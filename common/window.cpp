@@ -1,5 +1,6 @@
 #include "common/window.h"
 
+#include "common/system/terminal.h"
 #include "common/window_layout.h"
 #include "common/wrap.h"
 
@@ -9,9 +10,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <tuple>
-#include <unistd.h>
 #include <vector>
 
 namespace cgfs {
@@ -55,18 +54,7 @@ bool IsHeadlessDriver(const char* driver) {
 // SDL_Init with stderr silenced: probing drivers that are not there (Wayland
 // without XDG_RUNTIME_DIR, say) makes their libraries print; SDL_GetError tells.
 int QuietSDLInit() {
-    const int saved = ::dup(2);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved >= 0 && null >= 0)
-        ::dup2(null, 2);
-    const int status = SDL_Init(SDL_INIT_VIDEO);
-    if (saved >= 0 && null >= 0)
-        ::dup2(saved, 2);
-    if (null >= 0)
-        ::close(null);
-    if (saved >= 0)
-        ::close(saved);
-    return status;
+    return WithStderrSilenced([] { return SDL_Init(SDL_INIT_VIDEO); });
 }
 
 // The strip's font: $CGFS_FONT alone when set; else the one found at configure time, then

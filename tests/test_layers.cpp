@@ -18,6 +18,7 @@ namespace {
 // Bottom to top; the order the folders' CMake libraries link in. A folder's subfolders
 // are layers of their own when listed (exact/fast sits on exact).
 const std::vector<std::string> kLayers = {
+    "common/system",
     "common",
     "chapter02_basic",
     "chapter02_basic/arithmetic",
@@ -70,12 +71,13 @@ std::vector<Include> ProjectIncludes() {
 } // namespace
 
 TEST_CASE("layers: LayerOf places a file in its deepest listed folder") {
-    CHECK(LayerOf("common/canvas.h") == 0);
-    CHECK(LayerOf("chapter02_basic/render.h") == 1);
-    CHECK(LayerOf("chapter02_basic/exact/rational.h") == 4);
-    CHECK(LayerOf("chapter02_basic/exact/fast/lanes.h") == 5);
-    CHECK(LayerOf("chapter02_basic/program/app.h") == 8);
-    CHECK(LayerOf("chapter02_basic/main.cpp") == 9);
+    CHECK(LayerOf("common/system/signals.h") == 0);
+    CHECK(LayerOf("common/canvas.h") == 1);
+    CHECK(LayerOf("chapter02_basic/render.h") == 2);
+    CHECK(LayerOf("chapter02_basic/exact/rational.h") == 5);
+    CHECK(LayerOf("chapter02_basic/exact/fast/lanes.h") == 6);
+    CHECK(LayerOf("chapter02_basic/program/app.h") == 9);
+    CHECK(LayerOf("chapter02_basic/main.cpp") == 10);
     CHECK(LayerOf("tests/test_layers.cpp") == -1);
 }
 
@@ -136,4 +138,28 @@ TEST_CASE("layers: GMP is the exact folder's alone") {
             CHECK_FALSE(names_gmp[i]);
     }
     CHECK(in_exact > 5); // rational.h, filter.h, ... and the files that use them
+}
+
+TEST_CASE("layers: only common/system calls the operating system") {
+    // POSIX's headers, and Linux's /proc: where they appear, a port has work to do.
+    const std::regex system_header(
+        R"re(#\s*include\s*<(unistd\.h|fcntl\.h|spawn\.h|signal\.h|csignal|termios\.h|dirent\.h|sys/[a-z_]+\.h)>|"/proc/)re");
+    const fs::path root = CGFS_SOURCE_DIR;
+    int in_system = 0;
+    for (const char* top : {"common", "chapter02_basic", "bench"})
+        for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+            const std::string ext = entry.path().extension().string();
+            if (ext != ".h" && ext != ".cpp")
+                continue;
+            const std::string file = fs::relative(entry.path(), root).generic_string();
+            std::ifstream in(entry.path());
+            const std::string text{std::istreambuf_iterator<char>(in), {}};
+            const bool calls = std::regex_search(text, system_header);
+            CAPTURE(file);
+            if (file.rfind("common/system/", 0) == 0)
+                in_system += calls;
+            else
+                CHECK_FALSE(calls);
+        }
+    CHECK(in_system >= 7); // each concern's .cpp
 }

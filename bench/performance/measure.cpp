@@ -8,15 +8,15 @@
 #include "chapter02_basic/exact/fast/lanes.h"
 #include "chapter02_basic/variants/views.h"
 #include "common/image_file.h"
-
-#include <fcntl.h>
-#include <unistd.h>
+#include "common/system/file_replace.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <random>
 #include <thread>
 
 namespace fs = std::filesystem;
@@ -216,28 +216,15 @@ void Run::Splits() {
         for (ImageFormat format : {ImageFormat::ppm, ImageFormat::png}) {
             const std::string ext = format == ImageFormat::png ? "png" : "ppm";
             const fs::path out =
-                fs::temp_directory_path() / ("cgfs-split-" + std::to_string(getpid()) + "." + ext);
+                fs::temp_directory_path() /
+                ("cgfs-split-" + std::to_string(std::random_device()()) + "." + ext);
             Canvas canvas(n, n);
             std::string bytes;
             const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
             const std::vector<double> ms = Medians(
                 {Renders(kBook, figure, canvas, hw), [&] { bytes = EncodeImage(format, canvas); },
-                 [&] {
-                     const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-                     std::size_t at = 0;
-                     while (at < bytes.size()) {
-                         const ssize_t written = ::write(fd, bytes.data() + at, bytes.size() - at);
-                         if (written <= 0)
-                             break;
-                         at += static_cast<std::size_t>(written);
-                     }
-                     ::close(fd);
-                 },
-                 [&] {
-                     const int fd = ::open(out.c_str(), O_WRONLY);
-                     ::fsync(fd);
-                     ::close(fd);
-                 },
+                 [&] { std::ofstream(out, std::ios::binary) << bytes; },
+                 [&] { SyncFile(out.string()); },
                  [&] {
                      WholeRun(program, {"-o", out.string(), "--size",
                                         std::to_string(n) + "x" + std::to_string(n)});

@@ -4,11 +4,7 @@
 
 #include "chapter02_basic/exact/decimal.h"
 #include "chapter02_basic/program/scene_file.h"
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "common/system/process.h"
 
 #include <algorithm>
 #include <array>
@@ -106,24 +102,15 @@ double WorstSpread() {
 
 // The program run whole with these arguments, its output thrown away; the wall time in ms.
 double WholeRun(const std::string& program, const std::vector<std::string>& args) {
-    std::vector<char*> argv{const_cast<char*>(program.c_str())};
-    for (const std::string& a : args)
-        argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
     const Clock::time_point start = Clock::now();
-    pid_t pid = 0;
-    const int error = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0)
-        throw BenchOptionError(program + ": cannot run: " + std::strerror(error));
     int status = 0;
-    waitpid(pid, &status, 0);
+    try {
+        status = RunQuietly(program, args);
+    } catch (const std::runtime_error& e) {
+        throw BenchOptionError(e.what());
+    }
     const double ms = Since(start);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    if (status != 0)
         throw BenchOptionError(program + " " + args.front() + " ...: failed (status " +
                                std::to_string(status) + ")");
     return ms;

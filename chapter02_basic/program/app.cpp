@@ -10,6 +10,7 @@
 #include "chapter02_basic/variants/variant.h"
 #include "common/image_file.h"
 #include "common/printable.h"
+#include "common/system/file_identity.h"
 
 #include <chrono>
 #include <cmath>
@@ -17,7 +18,6 @@
 #include <new>
 #include <optional>
 #include <ostream>
-#include <sys/stat.h>
 
 namespace cgfs {
 
@@ -51,14 +51,6 @@ std::optional<ScenePlace> PlaceOutOfRange(const Variant& variant, const Scene& s
                 return places.spheres[i][k];
     }
     return std::nullopt;
-}
-
-// The same file, through another name or a link: writing it would destroy the scene.
-bool SameFile(const std::string& a, const std::string& b) {
-    struct stat sa {
-    }, sb{};
-    return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
-           sa.st_ino == sb.st_ino;
 }
 
 Replace ReplaceOf(const Options& options) {

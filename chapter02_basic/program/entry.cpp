@@ -5,39 +5,19 @@
 
 #include "chapter02_basic/program/app.h"
 #include "chapter02_basic/program/window_loop.h"
-#include "common/image_file.h"
+#include "common/system/file_replace.h"
+#include "common/system/signals.h"
 
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <new>
 #include <optional>
-#include <unistd.h>
 
 using namespace cgfs;
 
-namespace {
-
-// SIGINT, SIGTERM, SIGHUP: no half-written temporary is left, whatever is running.
-extern "C" void QuitOnSignal(int signal) {
-    RemoveTemporaryImageFile();
-    ::_exit(128 + signal);
-}
-
-void InstallSignalHandlers() {
-    struct sigaction action {};
-    action.sa_handler = QuitOnSignal;
-    sigemptyset(&action.sa_mask);
-    for (int signal : {SIGINT, SIGTERM, SIGHUP})
-        ::sigaction(signal, &action, nullptr);
-    // A file-size limit then fails the write with EFBIG, reported like any write error.
-    ::signal(SIGXFSZ, SIG_IGN);
-}
-
-} // namespace
-
 int cgfs::Chapter02Main(int argc, char** argv) {
-    InstallSignalHandlers();
+    // SIGINT, SIGTERM, SIGHUP: no half-written temporary is left, whatever is running.
+    QuitOnSignals(RemoveTemporaryFile);
     // Whatever RunCommandLine does not report itself is still one line and exit 1, never an abort.
     try {
         return RunCommandLine(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr,

@@ -1,9 +1,11 @@
 #pragma once
 // The window's watch on the scene file: it reloads once an edit has settled.
 
+#include "common/system/file_identity.h"
+
 #include <chrono>
+#include <optional>
 #include <string>
-#include <sys/stat.h>
 
 namespace cgfs {
 
@@ -17,15 +19,7 @@ class FileWatch {
     bool Poll(Clock::time_point now = Clock::now());
 
   private:
-    struct Signature {
-        bool exists = false;
-        dev_t dev = 0;
-        ino_t ino = 0;
-        off_t size = 0;
-        long mtime_s = 0, mtime_ns = 0;
-        friend bool operator==(const Signature&, const Signature&) = default;
-    };
-    Signature Read() const;
+    using Signature = std::optional<FileStamp>; // nothing while the file does not exist
 
     std::string path_;
     Clock::duration settle_;

@@ -1,8 +1,9 @@
 #include "chapter02_basic/program/progress.h"
 
+#include "common/system/terminal.h"
+
 #include <cstdio>
 #include <ostream>
-#include <unistd.h>
 
 namespace cgfs {
 
@@ -10,7 +11,7 @@ ProgressLine::ProgressLine(std::ostream& out, bool shown, Clock::duration delay)
     : out_(out), shown_(shown), delay_(delay), start_(Clock::now()) {}
 
 bool ProgressLine::StderrIsTerminal() {
-    return ::isatty(STDERR_FILENO) == 1;
+    return cgfs::StderrIsTerminal();
 }
 
 void ProgressLine::Update(double fraction, Clock::time_point now) {

@@ -5,6 +5,7 @@
 #include "chapter02_basic/program/scene_file.h"
 
 #include "common/printable.h"
+#include "common/system/file_read.h"
 
 #include <algorithm>
 #include <array>
@@ -15,10 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <optional>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <vector>
 
 namespace cgfs {
@@ -581,40 +579,29 @@ SceneDecimals DecimalsOf(const ScenePlaces& places) {
 
 Scene LoadSceneFile(const std::string& path, ScenePlaces* places) {
     const std::string prefix = PrintableName(path) + ": error: ";
-    // O_NONBLOCK so that a FIFO without a writer cannot hang the open.
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-    if (fd < 0)
-        throw SceneError(prefix + "cannot open the scene file: " + std::strerror(errno));
-    struct stat info {};
-    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-        const bool folder = S_ISDIR(info.st_mode);
-        ::close(fd);
-        throw SceneError(prefix + (folder ? "is a folder, not a scene file"
-                                          : "is not a regular file, not a scene file"));
-    }
-    // Read at most one byte past the limit: enough to know the file is too large.
-    std::string text(kMaxSceneFileBytes + 1, '\0');
-    std::size_t size = 0;
-    while (size < text.size()) {
-        const ssize_t n = ::read(fd, text.data() + size, text.size() - size);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0) {
-            const int error = errno;
-            ::close(fd);
-            throw SceneError(prefix + "cannot read the scene file: " + std::strerror(error));
+    long long file_size = 0;
+    std::string text;
+    try {
+        text = ReadRegularFile(path, kMaxSceneFileBytes, file_size);
+    } catch (const FileReadError& e) {
+        using Kind = FileReadError::Kind;
+        switch (e.kind) {
+        case Kind::cannot_open:
+            throw SceneError(prefix + "cannot open the scene file: " + e.what());
+        case Kind::folder:
+            throw SceneError(prefix + "is a folder, not a scene file");
+        case Kind::not_regular:
+            throw SceneError(prefix + "is not a regular file, not a scene file");
+        case Kind::cannot_read:
+            throw SceneError(prefix + "cannot read the scene file: " + e.what());
         }
-        if (n == 0)
-            break;
-        size += static_cast<std::size_t>(n);
+        throw;
     }
-    ::close(fd);
+    const std::size_t size = text.size();
     if (size > kMaxSceneFileBytes)
-        throw SceneError(prefix + "the file is larger than 1 MiB (" +
-                         std::to_string(static_cast<long long>(info.st_size)) +
+        throw SceneError(prefix + "the file is larger than 1 MiB (" + std::to_string(file_size) +
                          " bytes); a scene file holds at most " +
                          std::to_string(kMaxSceneFileBytes) + " bytes");
-    text.resize(size);
     return ParseScene(text, path, places);
 }
 
