@@ -225,6 +225,11 @@ void UseFloat(std::ostream& md, const std::vector<SceneResult>& results, const S
 
 // Which to use when: long double.
 void UseLongDouble(std::ostream& md, const Summaries& by) {
+    if (by.count("long-double/book") == 0) {
+        md << "- **long double** is " << LongDoubleKind()
+           << " on this machine: the same type as double, so it has no rows of its own.\n";
+        return;
+    }
     const Summary& book = by.at("double/book");
     const Summary& lbook = by.at("long-double/book");
     const Summary& lstable = by.at("long-double/stable");

@@ -4,6 +4,7 @@
 #include "common/printable.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <thread>
 
@@ -208,6 +209,18 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
     return options;
 }
 
+namespace {
+
+// What --precision long-double is on this machine; where it is double, P skips it.
+std::string LongDoubleHere() {
+    const bool is_double =
+        std::numeric_limits<long double>::digits == std::numeric_limits<double>::digits;
+    return "\nHere long double is " + LongDoubleKind() +
+           (is_double ? ": long-double renders as double does, and P skips it.\n" : ".\n");
+}
+
+} // namespace
+
 std::string Usage() {
     return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm [--force] [--time]] [--size WxH]
                        [--precision P] [--quadratic Q] [--view V]
@@ -272,7 +285,7 @@ resized: the picture is shown scaled, by a whole factor when one fits.
 
 Exit status: 0 on success, 1 when the image cannot be written or no display
 is available, 2 for a bad command line or scene file.
-)";
+)" + LongDoubleHere();
 }
 
 // The command that writes what the window would have shown, for a machine without a display.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 namespace cgfs {
 
@@ -14,6 +15,10 @@ Variant NextPrecision(const Variant& variant, const Scene& scene) {
     Variant next = variant;
     for (int step = 1; step <= 4; ++step) {
         next.precision = order[(i + step) % 4];
+        // Where long double is double itself, P does not show double twice.
+        if (next.precision == Precision::long_double &&
+            std::numeric_limits<long double>::digits == std::numeric_limits<double>::digits)
+            continue;
         if (!CheckRange(next, scene))
             return next;
     }

@@ -62,7 +62,11 @@ template <typename F> decltype(auto) WithFormula(const Variant& variant, F&& f) 
     return with.template operator()<double>();
 }
 
-// Every variant, double/book first, in the accuracy study's order (the window has its own).
+// Every variant, double/book first, in the accuracy study's order (the window has its own),
+// for a long double of `long_double_digits` significand bits: where long double is double
+// itself (53 bits: macOS, Windows), its rows would repeat double's and are left out.
+std::vector<Variant> VariantsFor(int long_double_digits);
+// VariantsFor this machine's long double.
 const std::vector<Variant>& AllVariants();
 
 // The magnitudes each precision handles (arithmetic/magnitude_range.h): DerivedRange<T> of its

@@ -55,13 +55,22 @@ std::optional<Quadratic> ParseQuadratic(const std::string& text) {
     return std::nullopt;
 }
 
-const std::vector<Variant>& AllVariants() {
-    static const std::vector<Variant> all = {
-        {Precision::double_, Quadratic::book},     {Precision::double_, Quadratic::stable},
-        {Precision::float_, Quadratic::book},      {Precision::float_, Quadratic::stable},
-        {Precision::long_double, Quadratic::book}, {Precision::long_double, Quadratic::stable},
-        {Precision::exact, Quadratic::book},
+std::vector<Variant> VariantsFor(int long_double_digits) {
+    std::vector<Variant> all = {
+        {Precision::double_, Quadratic::book},
+        {Precision::double_, Quadratic::stable},
+        {Precision::float_, Quadratic::book},
+        {Precision::float_, Quadratic::stable},
     };
+    if (long_double_digits != std::numeric_limits<double>::digits)
+        all.insert(all.end(), {{Precision::long_double, Quadratic::book},
+                               {Precision::long_double, Quadratic::stable}});
+    all.push_back({Precision::exact, Quadratic::book});
+    return all;
+}
+
+const std::vector<Variant>& AllVariants() {
+    static const std::vector<Variant> all = VariantsFor(std::numeric_limits<long double>::digits);
     return all;
 }
 

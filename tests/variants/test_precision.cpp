@@ -392,3 +392,21 @@ TEST_CASE("--precision float: a scene outside its range exits 2, names the value
     CHECK(fs::exists(out));
     fs::remove_all(dir);
 }
+
+TEST_CASE("variants: long double has rows of its own only where it is not double") {
+    const auto names = [](int digits) {
+        std::string joined;
+        for (const Variant& v : VariantsFor(digits))
+            joined += Name(v) + " ";
+        return joined;
+    };
+    CHECK(names(53) == "double/book double/stable float/book float/stable exact ");
+    for (int digits : {64, 113})
+        CHECK(names(digits) == "double/book double/stable float/book float/stable "
+                               "long-double/book long-double/stable exact ");
+    CHECK(AllVariants() == VariantsFor(std::numeric_limits<long double>::digits));
+    // And the pages name what it is here.
+    const std::string kind = LongDoubleKind();
+    CHECK(kind.find(std::to_string(std::numeric_limits<long double>::digits) + "-bit") !=
+          std::string::npos);
+}
