@@ -210,8 +210,8 @@ double NearestDouble(const mpq_class& q) {
     return std::fmod(std::ldexp(m, 53), 2) == 0 ? toward_zero : away;
 }
 
-long double NearestLongDouble(const mpq_class& q) {
-    constexpr int P = std::numeric_limits<long double>::digits;
+template <typename T> T NearestOf(const mpq_class& q) {
+    constexpr int P = std::numeric_limits<T>::digits;
     if (sgn(q) == 0)
         return 0;
     const mpz_class n = abs(q.get_num()), d = q.get_den();
@@ -236,8 +236,11 @@ long double NearestLongDouble(const mpq_class& q) {
     }
     if (mpz_sizeinbase(m.get_mpz_t(), 2) > static_cast<std::size_t>(P)) // rounded up to 2^P
         m >>= 1, --k;
-    const long double magnitude = std::ldexp(WholeValue<long double>(m), static_cast<int>(-k));
+    const T magnitude = std::ldexp(WholeValue<T>(m), static_cast<int>(-k));
     return sgn(q) < 0 ? -magnitude : magnitude;
 }
+
+template double NearestOf<double>(const mpq_class&);
+template long double NearestOf<long double>(const mpq_class&);
 
 } // namespace cgfs

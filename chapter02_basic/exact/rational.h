@@ -41,7 +41,13 @@ mpq_class Rational(const Decimal& decimal);
 
 // The double nearest to q, ties to even: what the scene parser (strtod) reads a decimal as.
 double NearestDouble(const mpq_class& q);
-// The long double nearest to q, ties to even (for a q whose magnitude a long double can hold).
-long double NearestLongDouble(const mpq_class& q);
+// The T nearest to q, ties to even, for T double or long double of any width (for a q whose
+// magnitude a normal T can hold).
+template <typename T> T NearestOf(const mpq_class& q);
+extern template double NearestOf<double>(const mpq_class&);
+extern template long double NearestOf<long double>(const mpq_class&);
+inline long double NearestLongDouble(const mpq_class& q) {
+    return NearestOf<long double>(q);
+}
 
 } // namespace cgfs

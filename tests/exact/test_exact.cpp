@@ -23,6 +23,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 using namespace cgfs;
@@ -213,6 +214,32 @@ TEST_CASE_TEMPLATE("exact: a root rounded to the nearest float, double or long d
     const T most = std::nextafter(T(2), T(0)) * T(1024);
     CHECK(RoundRoot<T>(root(ExactValue(most), 1, 0, 1)) == most);
     CHECK(ExactValue(most) == (mpq_class((mpz_class(1) << p) - 1) * 2048) / (mpz_class(1) << p));
+}
+
+// NearestOf, which the depth view's numbers come from, in each width it runs in.
+TEST_CASE_TEMPLATE("exact: a rational's nearest double or long double", T, double, long double) {
+    const int p = std::numeric_limits<T>::digits;
+    const mpq_class ulp1(1, mpz_class(1) << (p - 1));
+    const T one = 1;
+    CHECK(NearestOf<T>(mpq_class(1, 3)) == one / T(3));
+    CHECK(NearestOf<T>(mpq_class(-468, 169)) == T(-468) / T(169));
+    CHECK(NearestOf<T>(1 + ulp1 / 2) == 1); // a tie: to even
+    CHECK(NearestOf<T>(1 + 3 * ulp1 / 2) == 1 + 2 * std::ldexp(one, 1 - p));
+    CHECK(NearestOf<T>(1 + ulp1 / 2 + mpq_class(1, mpz_class(1) << 300)) ==
+          std::nextafter(one, T(2)));
+    // Within half an ulp of random rationals, and the same as NearestDouble in double.
+    std::mt19937_64 rng(7);
+    for (int i = 0; i < 2000; ++i) {
+        // 30-bit numerators, 24-bit denominators: each fits any unsigned long.
+        const mpq_class q(mpz_class(static_cast<unsigned long>(rng() >> 34)) - (1 << 29),
+                          mpz_class(static_cast<unsigned long>(rng() >> 40) + 1));
+        CAPTURE(q);
+        const T v = NearestOf<T>(q);
+        const mpq_class ulp = ExactValue(std::nextafter(v, T(2) * v) - v);
+        CHECK(2 * abs(ExactValue(v) - q) <= abs(ulp));
+        if constexpr (std::is_same_v<T, double>)
+            CHECK(v == NearestDouble(q));
+    }
 }
 
 TEST_CASE("exact: TraceRayExact's t is the true root rounded to nearest, its sphere the image's") {

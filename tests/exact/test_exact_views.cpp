@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -43,17 +44,13 @@ Canvas Checked(View view, const WrittenScene& s, int Cw, int Ch, int threads = 1
     return fast;
 }
 
-// A long double as a rational, exactly, at any width.
-mpq_class Exactly(long double v) {
-    return ExactValue(v);
-}
-
 // How many of the pixels a sphere covers have a depth enclosure that misses the exact root,
 // or doubles that miss the view's t; every such pixel also checks the filter's sphere and side.
-long EnclosuresMissed(const WrittenScene& s, int Cw, int Ch, long* enclosed) {
+// The enclosures are in W: long double in the view, double where long double is double.
+template <typename W> long EnclosuresMissed(const WrittenScene& s, int Cw, int Ch, long* enclosed) {
     const ExactNumbers numbers = NumbersOf(s);
     const ExactFilter filter(s.scene, numbers, Cw, Ch);
-    const ExactDepth depth(numbers, Cw, Ch);
+    const ExactDepthIn<W> depth(numbers, Cw, Ch);
     const ExactScene exact(numbers, Cw, Ch);
     REQUIRE(filter.Applies());
     REQUIRE(depth.Applies());
@@ -72,8 +69,8 @@ long EnclosuresMissed(const WrittenScene& s, int Cw, int Ch, long* enclosed) {
         ++*enclosed;
         // low <= (beta + s sqrt(disc)) / a <= high, a > 0, decided exactly.
         const bool holds =
-            SignPlusSqrt(root.beta - Exactly(bounds->low) * root.a, root.s, root.disc) >= 0 &&
-            SignPlusSqrt(root.beta - Exactly(bounds->high) * root.a, root.s, root.disc) <= 0;
+            SignPlusSqrt(root.beta - ExactValue(bounds->low) * root.a, root.s, root.disc) >= 0 &&
+            SignPlusSqrt(root.beta - ExactValue(bounds->high) * root.a, root.s, root.disc) <= 0;
         const double t = static_cast<double>(RoundToLongDouble(root));
         const auto doubles = depth.Depth(x, y, sphere, side);
         missed += !holds || !(doubles->low <= t && t <= doubles->high);
@@ -101,14 +98,51 @@ TEST_CASE("exact views: depth's long double bounds hold every root the filter na
     long enclosed = 0, missed = 0;
     for (const auto& file : ShippedScenes()) {
         CAPTURE(file.filename().string());
-        missed += EnclosuresMissed(Loaded(file), 48, 36, &enclosed);
+        missed += EnclosuresMissed<long double>(Loaded(file), 48, 36, &enclosed);
     }
     for (unsigned seed = 1; seed <= 40; ++seed) {
         CAPTURE(seed);
-        missed += EnclosuresMissed(Parsed(RandomScene(seed)), 24, 18, &enclosed);
+        missed += EnclosuresMissed<long double>(Parsed(RandomScene(seed)), 24, 18, &enclosed);
     }
     CHECK(missed == 0);
     CHECK(enclosed > 20000); // most covered pixels are enclosed
+}
+
+TEST_CASE("exact views: depth's bounds in double, as where long double is double, hold too") {
+    long enclosed = 0, missed = 0, pinned = 0, covered = 0;
+    for (const auto& file : ShippedScenes()) {
+        CAPTURE(file.filename().string());
+        missed += EnclosuresMissed<double>(Loaded(file), 48, 36, &enclosed);
+    }
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        CAPTURE(seed);
+        missed += EnclosuresMissed<double>(Parsed(RandomScene(seed)), 24, 18, &enclosed);
+    }
+    CHECK(missed == 0);
+    CHECK(enclosed > 20000);
+    // In double, the bounds widened by 4u either side never meet in one double: each depth
+    // goes on to the chosen sphere's rational root. In x87's or quad's long double most meet.
+    const WrittenScene figure = Loaded(CGFS_SOURCE_DIR "/chapter02_basic/scenes/figure_2_10.scene");
+    const ExactNumbers numbers = NumbersOf(figure);
+    const ExactFilter filter(figure.scene, numbers, 60, 60);
+    const ExactDepthIn<double> narrow(numbers, 60, 60);
+    const ExactDepthIn<long double> wide(numbers, 60, 60);
+    long pinned_wide = 0;
+    ForEachCanvasPixel(60, 60, [&](int x, int y) {
+        int side = 0;
+        const int sphere = filter.Trace(x, y, &side);
+        if (sphere < 0)
+            return;
+        ++covered;
+        const auto a = narrow.Depth(x, y, sphere, side), b = wide.Depth(x, y, sphere, side);
+        pinned += a && a->low == a->high;
+        pinned_wide += b && b->low == b->high;
+    });
+    CHECK(pinned == 0);
+    if (std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits)
+        CHECK(pinned_wide > covered * 8 / 10); // 1,576 of 1,813 in x87
+    else
+        CHECK(pinned_wide == 0);
 }
 
 TEST_CASE("exact views: the rationals' pixels on every shipped and extreme scene") {
