@@ -19,6 +19,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -666,7 +667,9 @@ TEST_CASE("exact: filtered equals unfiltered on small scenes that defeat the dou
 TEST_SUITE("slow") {
     TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes") {
         // 10000 spheres one ulp apart, full mantissas, a sphere almost the projection plane
-        // among spheres behind the camera: 17 x 13, every pixel against pure GMP.
+        // among spheres behind the camera: 17 x 13, every pixel against pure GMP (9 x 7 under
+        // an emulator, where GMP runs some 15 times slower).
+        const bool emulated = std::getenv("CGFS_EMULATED") != nullptr;
         for (const char* name :
              {"concentric_ulp_10000", "concentric_ulp_3000_down", "concentric_ulp_1000_inside",
               "full_mantissa_10000", "full_mantissa_4000_down", "full_mantissa_1500_inside",
@@ -674,7 +677,7 @@ TEST_SUITE("slow") {
             CAPTURE(name);
             const Scene scene =
                 LoadSceneFile(std::string(CGFS_TEST_SCENES_DIR "/") + name + ".scene");
-            CheckFilteredEqualsUnfiltered(scene, 17, 13);
+            CheckFilteredEqualsUnfiltered(scene, emulated ? 9 : 17, emulated ? 7 : 13);
         }
     }
 
