@@ -12,6 +12,7 @@ set(test_sources
   exact/test_exact_fast.cpp exact/test_exact_views.cpp exact/test_extreme_scenes.cpp
   variants/test_precision.cpp variants/test_probe.cpp variants/test_views.cpp
   diagrams/test_diagram.cpp diagrams/test_diagram_picture.cpp
+  square/test_certified_square.cpp square/test_fill.cpp
   program/test_command_line.cpp program/test_file_watch.cpp program/test_live.cpp
   program/test_scene_file.cpp
   common/test_image_file.cpp common/test_window_layout.cpp common/test_wrap.cpp

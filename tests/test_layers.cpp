@@ -27,6 +27,7 @@ const std::vector<std::string> kLayers = {
     "chapter02_basic/exact/fast",
     "chapter02_basic/variants",
     "chapter02_basic/diagrams",
+    "chapter02_basic/square",
     "chapter02_basic/program",
     "chapter02_basic/main.cpp", // the binary: main() calls the program
 };
@@ -76,8 +77,8 @@ TEST_CASE("layers: LayerOf places a file in its deepest listed folder") {
     CHECK(LayerOf("chapter02_basic/render.h") == 2);
     CHECK(LayerOf("chapter02_basic/exact/rational.h") == 5);
     CHECK(LayerOf("chapter02_basic/exact/fast/lanes.h") == 6);
-    CHECK(LayerOf("chapter02_basic/program/app.h") == 9);
-    CHECK(LayerOf("chapter02_basic/main.cpp") == 10);
+    CHECK(LayerOf("chapter02_basic/program/app.h") == 10);
+    CHECK(LayerOf("chapter02_basic/main.cpp") == 11);
     CHECK(LayerOf("tests/test_layers.cpp") == -1);
 }
 

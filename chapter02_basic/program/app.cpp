@@ -6,6 +6,8 @@
 #include "chapter02_basic/parallel/render_parallel.h"
 #include "chapter02_basic/program/progress.h"
 #include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/square/render_fill.h"
+#include "chapter02_basic/square/square_probe.h"
 #include "chapter02_basic/variants/probe.h"
 #include "chapter02_basic/variants/variant.h"
 #include "common/image_file.h"
@@ -95,7 +97,11 @@ int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream
         control.threads = options.threads;
         control.progress = [&](double fraction) { progress.Update(fraction); };
         const auto start = std::chrono::steady_clock::now();
-        RenderView(options.view, options.variant, scene, canvas, &stats, control);
+        FillStats fill_stats;
+        if (options.fill == Fill{})
+            RenderView(options.view, options.variant, scene, canvas, &stats, control);
+        else
+            RenderFill(options.fill, options.variant, scene, canvas, control, &fill_stats);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
@@ -104,9 +110,13 @@ int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream
         writer.Commit();
         if (options.view == View::error)
             err << stats.differing_pixels << " pixels differ from the exact image\n";
+        if (fill_stats.undecided_squares > 0)
+            err << "chapter02_basic: note: " << fill_stats.undecided_squares
+                << " squares were not settled at the refinement limit (docs/square.md)\n";
         // The window's line, from the same clock around the same call.
         if (options.time)
-            out << "rendered " << Name(options.variant) << " " << Name(options.view) << " in " << ms
+            out << "rendered " << Name(options.variant) << " " << Name(options.view)
+                << (options.fill == Fill{} ? "" : " --fill " + Name(options.fill)) << " in " << ms
                 << " ms" << std::endl;
         return 0;
     } catch (const ImageFileError& e) {
@@ -171,6 +181,8 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         try {
             PrintProbe(out, written, options.Cw, options.Ch, options.probe->first,
                        options.probe->second, options.variant);
+            PrintSquareProbe(out, written, options.Cw, options.Ch, options.probe->first,
+                             options.probe->second, options.variant);
         } catch (const PixelOffCanvas& e) {
             err << "chapter02_basic: error: " << e.what() << "\n";
             return 2;

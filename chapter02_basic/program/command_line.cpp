@@ -1,5 +1,6 @@
 #include "chapter02_basic/program/command_line.h"
 
+#include "chapter02_basic/square/render_fill.h"
 #include "common/image_file.h"
 #include "common/printable.h"
 
@@ -159,6 +160,14 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
                 throw UsageError("--view '" + PrintableName(*v) + "': expected one of " +
                                  ViewNames());
             options.view = *view;
+        } else if (auto v = value1("--fill")) {
+            const auto fill = ParseFill(*v);
+            if (!fill)
+                throw UsageError("--fill '" + PrintableName(*v) +
+                                 "': expected corner, center, NxN (N from 1 to " +
+                                 std::to_string(kMaxGridSide) +
+                                 ", as 4x4), predominant or average");
+            options.fill = *fill;
         } else if (auto v = value1("--threads")) {
             const std::string& t = *v;
             const int n = WholeNumber(t, kMaxThreads).value_or(0);
@@ -206,6 +215,12 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
         throw UsageError("--probe prints text; it cannot be combined with -o");
     if (options.probe && options.view != View::image)
         throw UsageError("--probe prints text; it cannot be combined with --view");
+    if (options.fill != Fill{} && options.view != View::image)
+        throw UsageError("--fill fills the image's squares; it cannot be combined with --view");
+    if (options.fill != Fill{} && options.diagram)
+        throw UsageError("--fill fills the image's squares; it cannot be combined with --diagram");
+    if (const std::optional<std::string> why = CheckFill(options.fill, options.variant))
+        throw UsageError(*why);
     return options;
 }
 
@@ -223,7 +238,7 @@ std::string LongDoubleHere() {
 
 std::string Usage() {
     return R"(Usage: chapter02_basic [SCENE] [-o FILE.png|FILE.ppm [--force] [--time]] [--size WxH]
-                       [--precision P] [--quadratic Q] [--view V]
+                       [--precision P] [--quadratic Q] [--view V] [--fill F]
                        [--threads N] [--probe X,Y] [--diagram side|top]
 
 Renders a scene the way Chapter 2 of Computer Graphics from Scratch does
@@ -253,6 +268,15 @@ Options:
                         regions       Table 2-1's region of the smallest root
                         error         pixels unlike the exact image, in magenta
                                       (the count is printed on stderr)
+  --fill F            how each pixel's square is filled (docs/square.md):
+                        corner        the book's one ray, through the square's
+                                      corner V of E1..E3 (default)
+                        center        one ray through the square's center
+                        NxN           N x N rays (1 <= N <= 64, as 4x4) through
+                                      its sub-squares' centers, averaged
+                        predominant   the color seen over most of the square,
+                        average       or the area-weighted mean of the colors
+                                      seen through it, both certified
   --threads N         render on N threads, 1..256 (default: the machine's
                       hardware threads); the image is the same for every N
   --probe X,Y         print every value computed for canvas pixel (X, Y), in
@@ -273,6 +297,8 @@ Window keys:
   P                   next precision: float, double, long-double, exact
                       (skipping those whose range cannot hold the scene)
   F                   next formula for the roots: book, stable
+  A                   next fill of the pixel's square: corner, center, 4x4,
+                      predominant, average (in the image view)
   R                   reload the scene file (it also reloads when it changes)
   G                   the diagram of the scene (side, then top, then the
                       picture again) with the last clicked pixel's ray
@@ -310,6 +336,8 @@ std::string FileCommand(const Options& options) {
         command.append(" --quadratic ").append(Name(options.variant.quadratic));
     if (options.view != View::image)
         command.append(" --view ").append(Name(options.view));
+    if (options.fill != Fill{})
+        command.append(" --fill ").append(Name(options.fill));
     return command.append(" -o picture.png");
 }
 

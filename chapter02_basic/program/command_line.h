@@ -2,6 +2,7 @@
 // The options of chapter02_basic; see Usage() or --help.
 
 #include "chapter02_basic/diagrams/diagram.h"
+#include "chapter02_basic/square/fill.h"
 #include "chapter02_basic/variants/variant.h"
 #include "chapter02_basic/variants/views.h"
 
@@ -30,6 +31,7 @@ struct Options {
     int Cw = 600, Ch = 600;
     Variant variant;                          // --precision, --quadratic
     View view = View::image;                  // --view
+    Fill fill;                                // --fill: how a pixel's square is filled
     int threads = DefaultThreads();           // --threads
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     std::optional<DiagramPlane> diagram;      // --diagram side|top, with -o FILE.svg

@@ -1,5 +1,7 @@
 #include "chapter02_basic/program/live.h"
 
+#include "chapter02_basic/square/render_fill.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -41,12 +43,36 @@ std::string Fixed(double v, int digits) {
     return s;
 }
 
+// "image", or "image, fill average".
+std::string ViewAndFill(View view, const Fill& fill) {
+    if (view != View::image || fill == Fill{})
+        return Name(view);
+    return Name(view) + ", fill " + Name(fill);
+}
+
 } // namespace
 
+Fill NextFill(const Fill& fill, const Variant& variant, int grid_side) {
+    const Fill order[] = {{FillKind::corner},
+                          {FillKind::center},
+                          {FillKind::grid, grid_side},
+                          {FillKind::predominant},
+                          {FillKind::average}};
+    int i = 0;
+    while (order[i].kind != fill.kind)
+        ++i;
+    for (int step = 1; step <= 5; ++step) {
+        const Fill& next = order[(i + step) % 5];
+        if (!CheckFill(next, variant))
+            return next;
+    }
+    return fill;
+}
+
 std::string WindowTitle(const Variant& variant, View view, const std::string& scene_name,
-                        std::optional<double> render_ms) {
-    std::string title =
-        "Chapter 2: Basic Raytracing | " + Name(variant) + " | " + Name(view) + " | " + scene_name;
+                        std::optional<double> render_ms, const Fill& fill) {
+    std::string title = "Chapter 2: Basic Raytracing | " + Name(variant) + " | " +
+                        ViewAndFill(view, fill) + " | " + scene_name;
     if (render_ms)
         title.append(" | ").append(Fixed(*render_ms, 1)).append(" ms");
     return title;
@@ -57,7 +83,7 @@ std::vector<std::string> StripLines(const StripState& s) {
     // The first line and the legend describe the picture shown, not the render in flight.
     std::vector<std::string> lines =
         s.shown ? std::vector<std::string>{s.scene_name + " | " + Name(s.variant) + " | view " +
-                                               Name(s.view) +
+                                               ViewAndFill(s.view, s.fill) +
                                                (s.diagram.empty() ? "" : ", under the diagram") +
                                                (s.times ? " | " + Fixed(s.render_ms, 1) + " ms, " +
                                                               Fixed(mrays, 1) + " Mrays/s"

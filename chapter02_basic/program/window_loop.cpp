@@ -5,6 +5,8 @@
 #include "chapter02_basic/program/file_watch.h"
 #include "chapter02_basic/program/live.h"
 #include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/square/render_fill.h"
+#include "chapter02_basic/square/square_probe.h"
 #include "chapter02_basic/variants/probe.h"
 #include "chapter02_basic/variants/views.h"
 #include "common/image_file.h"
@@ -134,7 +136,7 @@ class WindowLoop {
   public:
     WindowLoop(const WrittenScene& scene, const Options& options)
         : scene_(std::make_shared<const WrittenScene>(scene)), options_(options),
-          variant_(options.variant), view_(options.view),
+          variant_(options.variant), view_(options.view), fill_(options.fill),
           window_(WindowTitle(variant_, view_, SceneName(options), std::nullopt), options.Cw,
                   options.Ch),
           canvas_(options.Cw, options.Ch) {
@@ -192,6 +194,7 @@ class WindowLoop {
     const Options& options_;
     Variant variant_;
     View view_;
+    Fill fill_;
     Window window_;
     StripState strip_;
     std::optional<FileWatch> watch_;
@@ -209,6 +212,7 @@ class WindowLoop {
     ViewStats next_stats_;
     Variant next_variant_;
     View next_view_ = View::image;
+    Fill next_fill_;
     std::exception_ptr render_error_;
     double render_ms_ = 0; // the render's own time, start to last pixel; read after the join
     bool rendering_ = false, shown_ = false, pending_ = false;
@@ -232,6 +236,7 @@ void WindowLoop::StartRender() {
     progress_ = 0;
     next_variant_ = variant_;
     next_view_ = view_;
+    next_fill_ = view_ == View::image ? fill_ : Fill{};
     render_error_ = nullptr;
     rendering_ = true;
     render_ = std::thread([this, scene = scene_] {
@@ -241,7 +246,10 @@ void WindowLoop::StartRender() {
             control.progress = [this](double f) { progress_ = f; };
             control.cancel = &cancel_;
             const auto start = std::chrono::steady_clock::now();
-            RenderView(next_view_, next_variant_, *scene, canvas_, &next_stats_, control);
+            if (next_fill_ == Fill{})
+                RenderView(next_view_, next_variant_, *scene, canvas_, &next_stats_, control);
+            else
+                RenderFill(next_fill_, next_variant_, *scene, canvas_, control);
             render_ms_ =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
@@ -276,13 +284,15 @@ void WindowLoop::FinishRender() {
     strip_.stats = next_stats_;
     strip_.variant = next_variant_;
     strip_.view = next_view_;
+    strip_.fill = next_fill_;
     shown_ = true;
     ShowPicture();
     strip_.shown = true;
-    window_.SetTitle(
-        WindowTitle(next_variant_, next_view_, strip_.scene_name,
-                    options_.no_times ? std::nullopt : std::optional(strip_.render_ms)));
-    std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_) << " in "
+    window_.SetTitle(WindowTitle(next_variant_, next_view_, strip_.scene_name,
+                                 options_.no_times ? std::nullopt : std::optional(strip_.render_ms),
+                                 next_fill_));
+    std::cout << "rendered " << Name(next_variant_) << " " << Name(next_view_)
+              << (next_fill_ == Fill{} ? "" : " --fill " + Name(next_fill_)) << " in "
               << strip_.render_ms << " ms" << std::endl;
 }
 
@@ -422,11 +432,26 @@ int WindowLoop::Run() {
             if (!(next_variant == variant_) || next_view != view_) {
                 variant_ = next_variant;
                 view_ = next_view;
+                if (CheckFill(fill_, variant_)) {
+                    fill_ = Fill{};
+                    Notice("P: exact traces no rays through the square: the fill is corner again");
+                }
                 RequestRender(); // cancels the render in flight, if any
             } else if (event.key == 'f') {
                 Notice("F: exact has no formula to switch; P changes the precision");
             } else if (event.key == 'p') {
                 Notice("P: no other precision holds this scene's numbers");
+            }
+        }
+        if (key && event.key == 'a') {
+            const Fill next = NextFill(fill_, variant_,
+                                       options_.fill.kind == FillKind::grid ? options_.fill.n : 4);
+            if (view_ != View::image)
+                Notice("A: a fill is the image's; V back to image shows it");
+            if (!(next == fill_)) {
+                fill_ = next;
+                if (view_ == View::image)
+                    RequestRender();
             }
         }
         if (key && event.key == 'r') {
@@ -466,6 +491,8 @@ int WindowLoop::Run() {
         if (event.kind == WindowEvent::click && !diagram_ && mouse_) {
             clicked_ = mouse_;
             PrintProbe(std::cout, ProbeOf(mouse_->first, mouse_->second));
+            PrintSquareProbe(std::cout, *scene_, options_.Cw, options_.Ch, mouse_->first,
+                             mouse_->second, variant_);
             std::cout << std::flush;
         }
         ProbeStrip();

@@ -67,8 +67,8 @@ echo "the strip is there and changes when the mouse moves"
 # A click prints exactly what --probe prints for that pixel: S_y = 449 is C_y = -150.
 "$bin" --probe 0,-150 >probe.txt
 xdotool click 1
-for _ in $(seq 50); do grep -q '^color ' out.txt && break; sleep 0.1; done
-sed -n '/^variant /,/^color /p' out.txt >clicked.txt
+for _ in $(seq 50); do grep -q '^  center ray ' out.txt && break; sleep 0.1; done
+sed -n '/^variant /,/^  center ray /p' out.txt >clicked.txt
 diff probe.txt clicked.txt >/dev/null || fail "the click printed: $(cat clicked.txt)"
 echo "a click at screen (300, 449) prints --probe 0,-150"
 
@@ -138,8 +138,8 @@ convert small.png -sample 300% small_x3.png
 wait_for_canvas "$wid" 303x171 small_x3.png
 "$bin" --size 101x57 --probe 0,0 >probe_small.txt
 xdotool mousemove --window "$wid" 151 85 click 1
-for _ in $(seq 50); do grep -q '^color ' out.txt && break; sleep 0.1; done
-sed -n '/^variant /,/^color /p' out.txt >clicked_small.txt
+for _ in $(seq 50); do grep -q '^  center ray ' out.txt && break; sleep 0.1; done
+sed -n '/^variant /,/^  center ray /p' out.txt >clicked_small.txt
 diff probe_small.txt clicked_small.txt >/dev/null || fail "the scaled click printed: $(cat clicked_small.txt)"
 echo "resized to 600x320, the canvas shows at factor 3, and a click at (151, 85) probes (0, 0)"
 xdotool windowfocus --sync "$wid"
@@ -161,6 +161,24 @@ xdotool windowfocus --sync "$wid"
 xdotool key q || true # the window may be gone before the key is released
 wait_exit "$pid" || fail "Q: exit status $?"
 echo "without a font the window opens 64x64, the picture alone, and says why"
+
+# A cycles the fills of the pixel's square; each canvas is that fill's -o render.
+"$bin" --size 200x200 >out.txt 2>err.txt &
+pid=$!
+wid=$(find_window "$pid")
+"$bin" --size 200x200 -o fill_corner.png
+wait_for_canvas "$wid" 200x200 fill_corner.png
+xdotool windowfocus --sync "$wid"
+for fill in center 4x4 predominant average corner; do
+    "$bin" --size 200x200 --fill "$fill" -o "fill_$fill.png" 2>/dev/null
+    xdotool key a
+    wait_for_canvas "$wid" 200x200 "fill_$fill.png"
+    if [ "$fill" = corner ]; then title_has "$wid" "| double/book | image | "; else
+        title_has "$wid" "| double/book | image, fill $fill | "; fi
+done
+echo "A: the canvas shows --fill center, 4x4, predominant, average, corner, and the title names it"
+xdotool key q || true # the window may be gone before the key is released
+wait_exit "$pid" || fail "Q: exit status $?"
 
 # A canvas larger than the screen opens reduced to fit it, title and strip on the screen.
 "$bin" --size 1920x1080 --view viewport >out.txt 2>err.txt &

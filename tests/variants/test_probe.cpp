@@ -4,6 +4,7 @@
 #include "chapter02_basic/exact/render_exact.h"
 #include "chapter02_basic/program/app.h"
 #include "chapter02_basic/program/scene_file.h"
+#include "chapter02_basic/square/square_probe.h"
 #include "chapter02_basic/trace_ray.h"
 #include "chapter02_basic/variants/probe.h"
 
@@ -52,6 +53,13 @@ std::map<std::string, std::string> Parse(const std::string& text) {
         values[name] = value;
     }
     return values;
+}
+
+// The rows --probe adds for the pixel's square (square/square_probe.h).
+std::string SquareText(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {
+    std::ostringstream out;
+    PrintSquareProbe(out, scene, Cw, Ch, x, y, variant);
+    return out.str();
 }
 
 std::string ProbeText(const Scene& scene, int Cw, int Ch, int x, int y, const Variant& variant) {
@@ -219,7 +227,8 @@ TEST_CASE("probe: odd canvas sizes and pixels off the canvas") {
 }
 
 TEST_CASE("probe: the command line, --probe X,Y, --probe=X,Y, --probe -3,-4") {
-    const std::string expected = ProbeText(Figure2_10Scene(), 600, 600, 0, -150, kDouble);
+    const std::string expected = ProbeText(Figure2_10Scene(), 600, 600, 0, -150, kDouble) +
+                                 SquareText(Figure2_10Scene(), 600, 600, 0, -150, kDouble);
     for (const auto& args :
          std::vector<std::vector<std::string>>{{"--probe", "0,-150"}, {"--probe=0,-150"}}) {
         const Run run = RunWith(args);
@@ -240,7 +249,8 @@ TEST_CASE("probe: the command line, --probe X,Y, --probe=X,Y, --probe -3,-4") {
     SUBCASE("with --size and a variant") {
         const Run run = RunWith({"--size", "5x3", "--precision", "float", "--probe=2,-1"});
         CHECK(run.status == 0);
-        CHECK(run.out == ProbeText(Figure2_10Scene(), 5, 3, 2, -1, kFloat));
+        CHECK(run.out == ProbeText(Figure2_10Scene(), 5, 3, 2, -1, kFloat) +
+                             SquareText(Figure2_10Scene(), 5, 3, 2, -1, kFloat));
         CHECK(Parse(run.out)["V_x = C_x * V_w / C_w"] == "0.400000006"); // 2/5 in float
     }
     SUBCASE("off the canvas: exit 2, one message, no output") {
