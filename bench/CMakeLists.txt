@@ -1,6 +1,7 @@
 # The accuracy study: every variant on the default and the extreme scenes,
 # timed and compared pixel for pixel with the exact image (docs/accuracy.md).
-# And the performance page (docs/performance.md): the ladder to the fastest exact image.
+# And the performance page (docs/performance.md): the ladder to the fastest exact image; and
+# the square study (docs/square.md): every way to fill a pixel's square.
 # What both share (bench_common.h); the performance page's ladder, which its test re-renders.
 add_library(cgfs_bench STATIC bench_common.cpp)
 target_link_libraries(cgfs_bench PUBLIC cgfs_program)
@@ -12,6 +13,9 @@ target_link_libraries(accuracy_study PRIVATE cgfs_bench PkgConfig::gmp)
 add_executable(performance performance/main.cpp performance/measure.cpp
   performance/options.cpp performance/plot.cpp performance/report.cpp performance/timing.cpp)
 target_link_libraries(performance PRIVATE cgfs_bench cgfs_ladder)
+add_executable(square_study square/main.cpp square/study.cpp)
+target_link_libraries(square_study PRIVATE cgfs_bench)
+target_compile_definitions(square_study PRIVATE CGFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The report names the flags the chapter's code was built with.
 get_property(cgfs_study_options DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTY COMPILE_OPTIONS)
@@ -41,6 +45,12 @@ if(CGFS_BUILD_TESTS AND NOT CGFS_TSAN)
   add_test(NAME accuracy_study_writes_docs
     COMMAND sh -c "d=$(mktemp -d) && \"$0\" --reps 1 --size 8 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^## Conclusions' \"$d/accuracy.md\" && [ -s \"$d/images/error_tiny_sphere_double-book.png\" ]; s=$?; rm -rf \"$d\"; exit $s" ${study})
   set_tests_properties(accuracy_study_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
+  cgfs_runnable(square_study square)
+  add_test(NAME square_study_bad_option
+    COMMAND sh -c "out=$(\"$0\" --fill 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^square_study: error: unknown option '--fill'$\"" ${square})
+  add_test(NAME square_study_writes_docs
+    COMMAND sh -c "d=$(mktemp -d) && \"$0\" --reps 1 --size 8 --write-docs \"$d\" >/dev/null 2>&1 && grep -q '^### figure_2_10 (8 x 8)' \"$d/square.md\" && [ -s \"$d/images/square_average.png\" ]; s=$?; rm -rf \"$d\"; exit $s" ${square})
+  set_tests_properties(square_study_writes_docs PROPERTIES LABELS slow TIMEOUT 300)
   cgfs_runnable(performance performance)
   add_test(NAME performance_bad_option
     COMMAND sh -c "out=$(\"$0\" --bogus 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q \"^performance: error: unknown option '--bogus'$\"" ${performance})

@@ -19,6 +19,20 @@ int ParseInt(const std::string& option, const std::string& text, int low, int hi
     return value;
 }
 
+int ParseReps(const std::string& text, int high) {
+    const int reps = ParseInt("--reps", text, 1, high);
+    if (reps % 2 == 0)
+        throw BenchOptionError("--reps " + std::to_string(reps) +
+                               ": must be odd, so that the median is one of the timings");
+    return reps;
+}
+
+std::string OptionValue(int argc, char** argv, int& i) {
+    if (i + 1 >= argc)
+        throw BenchOptionError(std::string("option '") + argv[i] + "' needs a value");
+    return argv[++i];
+}
+
 void WriteText(const fs::path& path, const std::string& text) {
     const fs::path temporary = path.string() + ".tmp";
     {

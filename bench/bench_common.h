@@ -21,6 +21,12 @@ struct WriteError : std::runtime_error {
 // `text` as a whole number in [low, high]; throws BenchOptionError naming the option otherwise.
 int ParseInt(const std::string& option, const std::string& text, int low, int high);
 
+// --reps: a whole number in [1, high], and odd, so that the median is one of the timings.
+int ParseReps(const std::string& text, int high);
+
+// The value of the option argv[i], argv[i + 1], moving i onto it; BenchOptionError if none.
+std::string OptionValue(int argc, char** argv, int& i);
+
 // Writes the file through a temporary renamed over it; throws WriteError.
 void WriteText(const std::filesystem::path& path, const std::string& text);
 

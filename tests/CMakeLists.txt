@@ -17,7 +17,7 @@ set(test_sources
   program/test_scene_file.cpp
   common/test_image_file.cpp common/test_window_layout.cpp common/test_wrap.cpp
   docs/test_accuracy_doc.cpp docs/test_docs_map.cpp docs/test_docs_pictures.cpp
-  docs/test_docs_text.cpp docs/test_performance_doc.cpp)
+  docs/test_docs_text.cpp docs/test_performance_doc.cpp docs/test_square_doc.cpp)
 if(CGFS_TSAN)
   # Under ThreadSanitizer only the threaded tests, in a binary of their own.
   add_executable(chapter02_thread_tests main.cpp parallel/test_parallel_render.cpp)

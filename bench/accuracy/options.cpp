@@ -48,21 +48,14 @@ StudyOptions ParseOptions(int argc, char** argv) {
     StudyOptions options;
     for (int i = 1; i < argc; i++) {
         const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw StudyError("option '" + arg + "' needs a value");
-            return argv[++i];
-        };
+        const auto value = [&] { return OptionValue(argc, argv, i); };
         if (arg == "-h" || arg == "--help") {
             std::cout << kUsage;
             std::exit(0);
         } else if (arg == "--write-docs") {
             options.docs = value();
         } else if (arg == "--reps") {
-            options.reps = ParseInt(arg, value(), 1, 99);
-            if (options.reps % 2 == 0)
-                throw StudyError("--reps " + std::to_string(options.reps) +
-                                 ": must be odd, so that the median is one of the timings");
+            options.reps = ParseReps(value(), 99);
         } else if (arg == "--size") {
             options.extreme_size = ParseInt(arg, value(), 1, 4096);
         } else if (arg == "--scenes") {

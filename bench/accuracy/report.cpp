@@ -235,7 +235,11 @@ std::string Markdown(const std::vector<SceneResult>& results, const StudyOptions
           "scene as written; otherwise it is **arithmetic**, the formula and the precision's "
           "own rounding. Input rounding is what no arithmetic on the rounded numbers can "
           "repair, not even exact arithmetic; arithmetic is what a better formula or a wider "
-          "type can.\n\n";
+          "type can.\n\n"
+          "Every image here is one ray per pixel, through the corner of the pixel's square, as "
+          "Listing 2-2 has it. The error of that one ray against the color seen through the "
+          "whole square (most often far larger than the rounding counted here) is measured in "
+          "[square.md](square.md).\n\n";
     // The command that made this page: the documented one, with any option it was run with.
     std::string command = kCommand;
     if (options.reps != StudyOptions{}.reps)

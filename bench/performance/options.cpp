@@ -36,15 +36,11 @@ Options ParseOptions(int argc, char** argv) {
     Options options;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw BenchOptionError("option '" + arg + "' needs a value");
-            return argv[++i];
-        };
+        const auto value = [&] { return OptionValue(argc, argv, i); };
         if (arg == "--write-docs")
             options.docs = value();
         else if (arg == "--reps")
-            options.reps = ParseInt(arg, value(), 1, 999);
+            options.reps = ParseReps(value(), 999);
         else if (arg == "--quick")
             options.quick = true;
         else if (arg == "--program")
@@ -57,9 +53,6 @@ Options ParseOptions(int argc, char** argv) {
         } else
             throw BenchOptionError("unknown option '" + arg + "'");
     }
-    if (options.reps % 2 == 0)
-        throw BenchOptionError("--reps " + std::to_string(options.reps) +
-                               ": must be odd, for a median");
     return options;
 }
 } // namespace cgfs::performance

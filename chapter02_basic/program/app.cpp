@@ -98,7 +98,10 @@ int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream
         control.progress = [&](double fraction) { progress.Update(fraction); };
         const auto start = std::chrono::steady_clock::now();
         FillStats fill_stats;
-        if (options.fill == Fill{})
+        long fill_errors = -1;
+        if (options.fill_given && options.view == View::error)
+            fill_errors = RenderFillError(options.fill, options.variant, scene, canvas, control);
+        else if (options.fill == Fill{})
             RenderView(options.view, options.variant, scene, canvas, &stats, control);
         else
             RenderFill(options.fill, options.variant, scene, canvas, control, &fill_stats);
@@ -108,7 +111,12 @@ int RenderToFile(const Options& options, const WrittenScene& scene, std::ostream
         progress.Clear();
         writer.Write(canvas);
         writer.Commit();
-        if (options.view == View::error)
+        if (fill_errors >= 0)
+            err << fill_errors
+                << (options.fill.kind == FillKind::grid || options.fill.kind == FillKind::average
+                        ? " pixels are more than one level off the certified average\n"
+                        : " pixels are not the certified predominant color\n");
+        else if (options.view == View::error)
             err << stats.differing_pixels << " pixels differ from the exact image\n";
         if (fill_stats.undecided_squares > 0)
             err << "chapter02_basic: note: " << fill_stats.undecided_squares

@@ -168,6 +168,7 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
                                  std::to_string(kMaxGridSide) +
                                  ", as 4x4), predominant or average");
             options.fill = *fill;
+            options.fill_given = true;
         } else if (auto v = value1("--threads")) {
             const std::string& t = *v;
             const int n = WholeNumber(t, kMaxThreads).value_or(0);
@@ -215,8 +216,9 @@ Options ParseCommandLine(const std::vector<std::string>& args) {
         throw UsageError("--probe prints text; it cannot be combined with -o");
     if (options.probe && options.view != View::image)
         throw UsageError("--probe prints text; it cannot be combined with --view");
-    if (options.fill != Fill{} && options.view != View::image)
-        throw UsageError("--fill fills the image's squares; it cannot be combined with --view");
+    if (options.fill_given && options.view != View::image && options.view != View::error)
+        throw UsageError("--fill fills the image's squares; of the views, only --view error "
+                         "takes it (where the fill misses the square's certified color)");
     if (options.fill != Fill{} && options.diagram)
         throw UsageError("--fill fills the image's squares; it cannot be combined with --diagram");
     if (const std::optional<std::string> why = CheckFill(options.fill, options.variant))
@@ -267,7 +269,8 @@ Options:
                         depth         closest_t, near light, far dark
                         regions       Table 2-1's region of the smallest root
                         error         pixels unlike the exact image, in magenta
-                                      (the count is printed on stderr)
+                                      (the count is printed on stderr); with
+                                      --fill, unlike the square's certified color
   --fill F            how each pixel's square is filled (docs/square.md):
                         corner        the book's one ray, through the square's
                                       corner V of E1..E3 (default)
@@ -298,7 +301,7 @@ Window keys:
                       (skipping those whose range cannot hold the scene)
   F                   next formula for the roots: book, stable
   A                   next fill of the pixel's square: corner, center, 4x4,
-                      predominant, average (in the image view)
+                      predominant, average (in the image and error views)
   R                   reload the scene file (it also reloads when it changes)
   G                   the diagram of the scene (side, then top, then the
                       picture again) with the last clicked pixel's ray
@@ -336,7 +339,7 @@ std::string FileCommand(const Options& options) {
         command.append(" --quadratic ").append(Name(options.variant.quadratic));
     if (options.view != View::image)
         command.append(" --view ").append(Name(options.view));
-    if (options.fill != Fill{})
+    if (options.fill_given)
         command.append(" --fill ").append(Name(options.fill));
     return command.append(" -o picture.png");
 }

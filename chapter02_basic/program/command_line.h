@@ -32,6 +32,7 @@ struct Options {
     Variant variant;                          // --precision, --quadratic
     View view = View::image;                  // --view
     Fill fill;                                // --fill: how a pixel's square is filled
+    bool fill_given = false;                  // --fill: --view error measures the fill
     int threads = DefaultThreads();           // --threads
     std::optional<std::pair<int, int>> probe; // --probe X,Y in canvas coordinates
     std::optional<DiagramPlane> diagram;      // --diagram side|top, with -o FILE.svg

@@ -45,9 +45,20 @@ std::string Fixed(double v, int digits) {
 
 // "image", or "image, fill average".
 std::string ViewAndFill(View view, const Fill& fill) {
-    if (view != View::image || fill == Fill{})
+    if ((view != View::image && view != View::error) || fill == Fill{})
         return Name(view);
     return Name(view) + ", fill " + Name(fill);
+}
+
+// The view's legend; the error view's under a fill measures the fill (square/render_fill.h).
+std::string ViewLegend(const StripState& s) {
+    if (s.view != View::error || s.fill == Fill{})
+        return Legend(s.view, s.stats);
+    const bool blends = s.fill.kind == FillKind::grid || s.fill.kind == FillKind::average;
+    return "error: " + std::to_string(s.stats.differing_pixels) +
+           (blends ? " pixels more than one level off the certified average (magenta, by how many)"
+                   : " pixels not the certified predominant color (magenta)") +
+           "; the rest faded";
 }
 
 } // namespace
@@ -88,7 +99,7 @@ std::vector<std::string> StripLines(const StripState& s) {
                                                (s.times ? " | " + Fixed(s.render_ms, 1) + " ms, " +
                                                               Fixed(mrays, 1) + " Mrays/s"
                                                         : ""),
-                                           s.diagram.empty() ? Legend(s.view, s.stats) : s.diagram}
+                                           s.diagram.empty() ? ViewLegend(s) : s.diagram}
                 : std::vector<std::string>{s.scene_name + " | nothing shown yet"};
     if (!s.notice.empty())
         lines.push_back(s.notice);

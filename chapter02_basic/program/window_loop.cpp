@@ -236,7 +236,8 @@ void WindowLoop::StartRender() {
     progress_ = 0;
     next_variant_ = variant_;
     next_view_ = view_;
-    next_fill_ = view_ == View::image ? fill_ : Fill{};
+    // A fill is the image's, and the error view's measure when it is not the book's corner.
+    next_fill_ = view_ == View::image || view_ == View::error ? fill_ : Fill{};
     render_error_ = nullptr;
     rendering_ = true;
     render_ = std::thread([this, scene = scene_] {
@@ -248,6 +249,9 @@ void WindowLoop::StartRender() {
             const auto start = std::chrono::steady_clock::now();
             if (next_fill_ == Fill{})
                 RenderView(next_view_, next_variant_, *scene, canvas_, &next_stats_, control);
+            else if (next_view_ == View::error)
+                next_stats_.differing_pixels =
+                    RenderFillError(next_fill_, next_variant_, *scene, canvas_, control);
             else
                 RenderFill(next_fill_, next_variant_, *scene, canvas_, control);
             render_ms_ =
@@ -446,11 +450,11 @@ int WindowLoop::Run() {
         if (key && event.key == 'a') {
             const Fill next = NextFill(fill_, variant_,
                                        options_.fill.kind == FillKind::grid ? options_.fill.n : 4);
-            if (view_ != View::image)
-                Notice("A: a fill is the image's; V back to image shows it");
+            if (view_ != View::image && view_ != View::error)
+                Notice("A: a fill is the image's (and the error view's); V back to image shows it");
             if (!(next == fill_)) {
                 fill_ = next;
-                if (view_ == View::image)
+                if (view_ == View::image || view_ == View::error)
                     RequestRender();
             }
         }

@@ -109,6 +109,7 @@ std::optional<int> CertifiedSquares::ColorOf(double x0, double y0, double side,
         const Interval two = Interval::Exactly(2);
         const Interval du = two * (b.cx * beta - b.c * u), dv = two * (b.cy * beta - b.c * v);
         const Interval centered = (Square(beta0) - a0 * b.c) + du * hu + dv * hv;
+        // Both hold; their intersection is tighter than either, and tight roots below need it.
         const Interval disc{std::max(naive.lo, centered.lo), std::min(naive.hi, centered.hi)};
         if (disc.Negative())
             continue; // misses the sphere everywhere in the box
@@ -155,8 +156,10 @@ SquareAreas CertifiedSquares::Areas(int x, int y, SquareGoal goal,
     struct Box {
         double x0, y0;
     };
-    std::vector<Box> level{{double(x), double(y)}}, next;
-    std::vector<int> relevant; // the spheres the pixel's square may show: enough for its parts
+    // Each thread's own, kept from square to square: no allocation once they have grown.
+    thread_local std::vector<Box> level, next;
+    thread_local std::vector<int> relevant; // the spheres the square may show: enough for its parts
+    level.assign(1, Box{double(x), double(y)});
     double side = 1;
     // The boxes a pixel may try in all: the silhouettes cross about 2^depth sub-squares each at
     // depth `depth`, so this reaches depth 10 or so along a few edges.

@@ -23,7 +23,8 @@ std::string Name(const Fill& fill);
 // The names above, N from 1 to kMaxGridSide; nothing for anything else.
 std::optional<Fill> ParseFill(const std::string& text);
 
-// The certified fills decide in exact terms whatever the variant's arithmetic.
+// The certified fills decide by interval arithmetic on the scene as written, whatever the
+// variant's arithmetic (certified_square.h).
 inline bool IsCertified(const Fill& fill) {
     return fill.kind == FillKind::predominant || fill.kind == FillKind::average;
 }

@@ -3,9 +3,12 @@
 #include "chapter02_basic/parallel/render_parallel.h"
 #include "chapter02_basic/square/certified_square.h"
 #include "chapter02_basic/square/sampled_fill.h"
+#include "chapter02_basic/variants/views.h"
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdlib>
 #include <vector>
 
 namespace cgfs {
@@ -86,6 +89,35 @@ void RenderFill(const Fill& fill, const Variant& variant, const WrittenScene& sc
     });
     if (stats != nullptr)
         stats->undecided_squares = undecided;
+}
+
+long RenderFillError(const Fill& fill, const Variant& variant, const WrittenScene& scene,
+                     Canvas& canvas, const RenderControl& control) {
+    const bool to_average = fill.kind == FillKind::grid || fill.kind == FillKind::average;
+    Canvas truth(canvas.Cw(), canvas.Ch());
+    RenderFill({to_average ? FillKind::average : FillKind::predominant}, variant, scene, truth,
+               control.Pass(0, 2));
+    RenderFill(fill, variant, scene, canvas, control.Pass(1, 2));
+    long off = 0;
+    for (int Sx = 0; Sx < canvas.Cw(); ++Sx)
+        for (int Sy = 0; Sy < canvas.Ch(); ++Sy) {
+            const Color got = canvas.At(Sx, Sy), want = truth.At(Sx, Sy);
+            const int levels = std::max(
+                {std::abs(got.r - want.r), std::abs(got.g - want.g), std::abs(got.b - want.b)});
+            const bool wrong = to_average ? levels > 1 : levels > 0;
+            off += wrong;
+            const Color faded = Faded(want);
+            const double share = to_average ? std::min(1.0, levels / 64.0) : 1.0;
+            const auto mix = [&](int from, int to) {
+                return static_cast<std::uint8_t>(std::lround(from + (to - from) * share));
+            };
+            canvas.PutPixel(CanvasX(canvas.Cw(), Sx), CanvasY(canvas.Ch(), Sy),
+                            wrong ? Color{mix(faded.r, view_colors::kWrong.r),
+                                          mix(faded.g, view_colors::kWrong.g),
+                                          mix(faded.b, view_colors::kWrong.b)}
+                                  : faded);
+        }
+    return off;
 }
 
 } // namespace cgfs

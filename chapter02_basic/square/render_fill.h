@@ -26,4 +26,12 @@ std::optional<std::string> CheckFill(const Fill& fill, const Variant& variant);
 void RenderFill(const Fill& fill, const Variant& variant, const WrittenScene& scene, Canvas& canvas,
                 const RenderControl& control = {}, FillStats* stats = nullptr);
 
+// --view error with --fill: where the fill's image misses the certified color of the square it
+// approximates, in the error view's colors (variants/views.h): for one ray (corner, center),
+// a pixel other than the predominant color is magenta; for N x N rays, a pixel more than one
+// level off the average in some channel is shaded toward magenta by how many (full at 64); the
+// rest is the certified color faded halfway to white. Returns the count of such pixels.
+long RenderFillError(const Fill& fill, const Variant& variant, const WrittenScene& scene,
+                     Canvas& canvas, const RenderControl& control = {});
+
 } // namespace cgfs

@@ -38,8 +38,8 @@ void PrintSquareProbe(std::ostream& out, const WrittenScene& scene, int Cw, int 
     const SquareAreas mean = squares.Areas(x, y, SquareGoal::average);
     const SquareAreas most = squares.Areas(x, y, SquareGoal::predominant);
     char square[96];
-    std::snprintf(square, sizeof square, "[%d, %d] x [%d, %d], %d split%s deep", x, x + 1, y, y + 1,
-                  mean.depth, mean.depth == 1 ? "" : "s");
+    std::snprintf(square, sizeof square, "[%d, %d] x [%d, %d], refined to depth %d", x, x + 1, y,
+                  y + 1, mean.depth);
     Row(out, "square (--fill)", square);
     for (std::size_t k = 0; k < palette.size(); ++k)
         if (mean.low[k] > 0 || mean.undecided > 0)

@@ -105,16 +105,17 @@ TEST_CASE("docs text: every FILE.md, \"SECTION\" reference names a section of th
 }
 
 TEST_CASE("docs text: every ratio quoted outside the generated pages is one of theirs") {
-    // accuracy.md and performance.md are written by the benchmarks in one run each; a ratio
-    // such as 0.18x anywhere else must be one they print, so that it drifts with them.
-    const std::string generated =
-        Slurp(kRoot / "docs/accuracy.md") + Slurp(kRoot / "docs/performance.md");
+    // accuracy.md, performance.md and square.md are written by the benchmarks in one run each;
+    // a ratio such as 0.18x anywhere else must be one they print, so that it drifts with them.
+    const std::string generated = Slurp(kRoot / "docs/accuracy.md") +
+                                  Slurp(kRoot / "docs/performance.md") +
+                                  Slurp(kRoot / "docs/square.md");
     const std::regex ratio(R"((^|[^\w.])(\d+\.\d+)x\b)");
     int quoted = 0;
     std::vector<fs::path> pages = {kRoot / "README.md"};
     for (const auto& entry : fs::directory_iterator(kRoot / "docs"))
         if (entry.path().extension() == ".md" && entry.path().filename() != "accuracy.md" &&
-            entry.path().filename() != "performance.md")
+            entry.path().filename() != "performance.md" && entry.path().filename() != "square.md")
             pages.push_back(entry.path());
     for (const fs::path& page : pages) {
         const std::string text = Slurp(page);

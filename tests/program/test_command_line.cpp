@@ -4,6 +4,7 @@
 #include "chapter02_basic/program/app.h"
 #include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/render.h"
+#include "chapter02_basic/square/render_fill.h"
 #include "common/image_file.h"
 
 #include "tests/file_text.h"
@@ -165,6 +166,20 @@ TEST_CASE("command line: usage errors exit 2 and write nothing") {
          "--probe prints text; it cannot be combined with --view"},
         {{"--size", "8x8\n", "-o", out},
          "--size '8x8\\n': expected WxH, two whole numbers such as 600x600"},
+        {{"--fill", "4x5", "-o", out},
+         "--fill '4x5': expected corner, center, NxN (N from 1 to 64, as 4x4), predominant or "
+         "average"},
+        {{"--fill", "65x65", "-o", out},
+         "--fill '65x65': expected corner, center, NxN (N from 1 to 64, as 4x4), predominant or "
+         "average"},
+        {{"--fill", "center", "--precision", "exact", "-o", out},
+         "--fill center traces rays in float, double or long-double; with --precision exact, use "
+         "--fill corner (the exact one-ray image) or the certified predominant and average"},
+        {{"--fill", "average", "--view", "depth", "-o", out},
+         "--fill fills the image's squares; of the views, only --view error takes it (where the "
+         "fill misses the square's certified color)"},
+        {{"--fill", "corner", "--fill", "center", "-o", out},
+         "option --fill given twice: --fill 'corner' and --fill 'center'"},
     };
     for (const Case& c : cases) {
         CAPTURE(c.message);
@@ -329,6 +344,40 @@ TEST_CASE("command line: --view writes the view's pixels, and error prints its c
     Canvas view(200, 200);
     RenderView(View::error, Variant{}, LoadSceneFile(scene), view);
     CHECK(Slurp(out) == EncodeImage(ImageFormat::ppm, view));
+}
+
+TEST_CASE("command line: --fill writes the fill's image, and --view error what it misses") {
+    const fs::path dir = FreshFolder("fill");
+    const std::string out = (dir / "fill.ppm").string();
+    const WrittenScene scene(Figure2_10Scene());
+    for (const char* name : {"center", "3x3", "predominant", "average"}) {
+        CAPTURE(name);
+        const Run run = RunWith({"--size", "90x90", "--fill", name, "-o", out});
+        CHECK(run.status == 0);
+        CHECK(run.err.empty());
+        Canvas want(90, 90);
+        RenderFill(*ParseFill(name), {}, scene, want);
+        CHECK(Slurp(out) == EncodeImage(ImageFormat::ppm, want));
+    }
+    // The book's corner ray against the predominant color: the stairs of the silhouettes.
+    const Run run = RunWith({"--size", "90x90", "--fill", "corner", "--view", "error", "-o", out});
+    CHECK(run.status == 0);
+    Canvas corner(90, 90), predominant(90, 90), view(90, 90);
+    RenderVariant({}, scene, corner);
+    RenderFill({FillKind::predominant}, {}, scene, predominant);
+    const long wrong = DifferingPixels(corner, predominant);
+    CHECK(wrong > 50);
+    CHECK(run.err == std::to_string(wrong) + " pixels are not the certified predominant color\n");
+    CHECK(RenderFillError({FillKind::corner}, {}, scene, view) == wrong);
+    CHECK(Slurp(out) == EncodeImage(ImageFormat::ppm, view));
+    for (int Sx = 0; Sx < 90; ++Sx)
+        for (int Sy = 0; Sy < 90; ++Sy)
+            CHECK((view.At(Sx, Sy) == view_colors::kWrong) ==
+                  !(corner.At(Sx, Sy) == predominant.At(Sx, Sy)));
+    // 4 x 4 rays against the average: the pixels more than one level off.
+    const Run grid = RunWith({"--size", "90x90", "--fill", "4x4", "--view", "error", "-o", out});
+    CHECK(grid.err.find(" pixels are more than one level off the certified average\n") !=
+          std::string::npos);
 }
 
 TEST_CASE("command line: a range error names the number's line and column") {
