@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <set>
+#include <string>
 
 namespace cgfs {
 
@@ -49,15 +52,26 @@ CertifiedSquares::CertifiedSquares(const WrittenScene& written, int Cw, int Ch, 
     Vw_over_Cw_ = Written(scene.Vw, text) / Interval::Exactly(Cw);
     Vh_over_Ch_ = Written(scene.Vh, text) / Interval::Exactly(Ch);
     d_ = Written(scene.d, text);
+    std::set<std::string> seen; // the spheres so far, by their numbers
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& s = scene.spheres[i];
-        // A repeat of an earlier sphere never wins TraceRay's strict < : it shows nothing.
-        const bool repeat =
-            std::any_of(scene.spheres.begin(), scene.spheres.begin() + i, [&](const Sphere& e) {
-                return e.center == s.center && e.radius == s.radius;
-            });
+        // A repeat of an earlier sphere never wins TraceRay's strict < : it shows nothing. The
+        // same numbers as written, that is: two decimals with one nearest double are two spheres.
+        std::string key;
+        if (text)
+            for (const Decimal& n : written.decimals->spheres[i])
+                key.append(n.negative ? "-" : "+")
+                    .append(n.significand)
+                    .append("e")
+                    .append(std::to_string(n.exponent) + " ");
+        else
+            for (double n : {s.center.x, s.center.y, s.center.z, s.radius}) {
+                char hex[40];
+                std::snprintf(hex, sizeof hex, "%a ", n);
+                key += hex;
+            }
         const int color = PaletteIndex(palette_, s.color);
-        if (repeat)
+        if (!seen.insert(key).second)
             continue;
         Ball b;
         b.cx = Written(s.center.x, text), b.cy = Written(s.center.y, text);

@@ -1,6 +1,7 @@
 // The certified areas against independent numbers: a sphere on the axis projects to a circle,
 // whose area inside a square has a closed form.
 
+#include "chapter02_basic/program/scene_file.h"
 #include "chapter02_basic/square/certified_square.h"
 #include "chapter02_basic/square/fill.h"
 #include "chapter02_basic/square/render_fill.h"
@@ -176,4 +177,32 @@ TEST_CASE("certified square: two spheres, one in front of the other, and one cut
             ++checked;
         }
     CHECK(checked == 1600);
+}
+
+TEST_CASE("certified square: a repeated sphere shows nothing, one a hair larger is not a repeat") {
+    // The same numbers twice: the second never wins TraceRay's strict <, whatever its color.
+    const WrittenScene twice =
+        ParseWrittenScene("viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+                          "sphere { center = (0, 0, 4) radius = 1 color = (255, 0, 0) }\n"
+                          "sphere { center = (0, 0, 4) radius = 1 color = (0, 0, 255) }\n",
+                          "twice.scene");
+    bool proven = false;
+    const CertifiedSquares repeated(twice, 16, 16);
+    CHECK(PredominantColor(repeated.Areas(0, 0, SquareGoal::predominant), repeated.Palette(),
+                           &proven) == Color{255, 0, 0});
+    CHECK(proven);
+    // A radius of 1 + 1e-19 reads as the double 1, but the sphere as written is larger, so
+    // nearer: the blue one is what is seen. Doubles cannot tell; the square is left unsettled
+    // rather than proven red.
+    const WrittenScene hair = ParseWrittenScene(
+        "viewport_size = 1 x 1\nprojection_plane_d = 1\n"
+        "sphere { center = (0, 0, 4) radius = 1 color = (255, 0, 0) }\n"
+        "sphere { center = (0, 0, 4) radius = 1.0000000000000000001 color = (0, 0, 255) }\n",
+        "hair.scene");
+    REQUIRE(hair.scene.spheres[1].radius == 1);
+    const CertifiedSquares larger(hair, 16, 16);
+    const Color c =
+        PredominantColor(larger.Areas(0, 0, SquareGoal::predominant), larger.Palette(), &proven);
+    CHECK((!proven || c == Color{0, 0, 255}));
+    CHECK_FALSE(proven);
 }
