@@ -142,9 +142,10 @@ TEST_CASE("layers: GMP is the exact folder's alone") {
 }
 
 TEST_CASE("layers: only common/system calls the operating system") {
-    // POSIX's headers, and Linux's /proc: where they appear, a port has work to do.
+    // POSIX's headers, its calls that other headers may bring in unasked, and Linux's /proc:
+    // where they appear, a port has work to do.
     const std::regex system_header(
-        R"re(#\s*include\s*<(unistd\.h|fcntl\.h|spawn\.h|signal\.h|csignal|termios\.h|dirent\.h|sys/[a-z_]+\.h)>|"/proc/)re");
+        R"re(#\s*include\s*<(unistd\.h|fcntl\.h|spawn\.h|signal\.h|csignal|termios\.h|dirent\.h|sys/[a-z_]+\.h)>|"/proc/|\b(getpid|geteuid|getuid|isatty|fsync|sigaction|posix_spawn|dup2)\s*\(|\benviron\b)re");
     const fs::path root = CGFS_SOURCE_DIR;
     int in_system = 0;
     for (const char* top : {"common", "chapter02_basic", "bench"})

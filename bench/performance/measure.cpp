@@ -120,7 +120,8 @@ void Run::Views() {
 void Run::WholeRuns() {
     {
         const fs::path out =
-            fs::temp_directory_path() / ("cgfs-performance-" + std::to_string(getpid()) + ".ppm");
+            fs::temp_directory_path() /
+            ("cgfs-performance-" + std::to_string(std::random_device()()) + ".ppm");
         // --quick checks the tool, not the numbers: the small scene keeps it quick.
         const std::string scene = (root / (quick ? "chapter02_basic/scenes/figure_2_10.scene"
                                                  : "bench/scenes/random_2000.scene"))

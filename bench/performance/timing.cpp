@@ -14,8 +14,6 @@
 #include <random>
 #include <stdexcept>
 
-extern char** environ;
-
 namespace cgfs::performance {
 
 // A scene as written, which the exact image takes, and the name the page gives it.
