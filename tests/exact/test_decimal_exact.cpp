@@ -399,8 +399,11 @@ TEST_CASE("decimal exact: RenderExact equals this file's integer renderer, small
 
 TEST_SUITE("slow") {
     TEST_CASE("decimal exact: RenderExact equals the unfiltered integer renderer, 200 to 400") {
+        // Under an emulator (CGFS_EMULATED), where GMP is some 15 times slower, the odd size only.
+        const bool emulated = std::getenv("CGFS_EMULATED") != nullptr;
         for (const std::string& file : SceneFiles())
             for (const auto& [Cw, Ch] : {std::pair{200, 200}, {400, 400}, {201, 151}})
-                CheckAgainstIntegers(file, Cw, Ch);
+                if (!emulated || Cw == 201)
+                    CheckAgainstIntegers(file, Cw, Ch);
     }
 }

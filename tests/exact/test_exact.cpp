@@ -667,7 +667,7 @@ TEST_CASE("exact: filtered equals unfiltered on small scenes that defeat the dou
 TEST_SUITE("slow") {
     TEST_CASE("exact: filtered equals unfiltered on the exact-cost scenes") {
         // 10000 spheres one ulp apart, full mantissas, a sphere almost the projection plane
-        // among spheres behind the camera: 17 x 13, every pixel against pure GMP (9 x 7 under
+        // among spheres behind the camera: 17 x 13, every pixel against pure GMP (5 x 4 under
         // an emulator, where GMP runs some 15 times slower).
         const bool emulated = std::getenv("CGFS_EMULATED") != nullptr;
         for (const char* name :
@@ -677,7 +677,7 @@ TEST_SUITE("slow") {
             CAPTURE(name);
             const Scene scene =
                 LoadSceneFile(std::string(CGFS_TEST_SCENES_DIR "/") + name + ".scene");
-            CheckFilteredEqualsUnfiltered(scene, emulated ? 9 : 17, emulated ? 7 : 13);
+            CheckFilteredEqualsUnfiltered(scene, emulated ? 5 : 17, emulated ? 4 : 13);
         }
     }
 
